@@ -1,0 +1,26 @@
+# The code revision, regenerated on every build (written only when it changes).
+add_custom_target(shear3d_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/core/write_revision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
+
+# Physics: particles, contact laws, neighbour lists, integration, the step loop. No I/O, no specs.
+add_library(shear3d_physics STATIC
+  particles/particle_store.cpp
+  neighbor/cell_grid.cpp
+  neighbor/neighbor_list.cpp
+  integrate/velocity_verlet.cpp
+  integrate/rotating_drive.cpp
+  sim/force_registry.cpp
+  sim/stability_guard.cpp
+  sim/simulation.cpp
+  measure/block_average.cpp
+  measure/omega_field.cpp
+  scene/bottom_layer.cpp
+  scene/insertion.cpp
+  scene/packing.cpp
+  scene/cell_run.cpp
+)
+target_include_directories(shear3d_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(shear3d_physics PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,0 +1,41 @@
+// A contact law composed at compile time from one normal law, one normal damping and one tangential
+// law. The step loop is instantiated once per composition, so an effect a scene does not name is
+// absent from the machine code (no damping multiply, no history, no torque).
+#pragma once
+
+#include "contact/normal_damping.hpp"
+#include "contact/normal_law.hpp"
+#include "contact/pair_kinematics.hpp"
+#include "contact/tangential_law.hpp"
+
+namespace dem::contact {
+
+template <class Normal, class Damping, class Tangential>
+struct ContactLaw {
+  using normal_type = Normal;
+  using damping_type = Damping;
+  using tangential_type = Tangential;
+  static constexpr bool has_history = Tangential::active;
+
+  Normal normal;
+  Damping damping;
+  Tangential tangential;
+
+  // Force on i for the contact `k`. `shear` is the contact's Delta s_t (untouched without friction).
+  ContactForce evaluate(const PairKinematics& k, Vec3& shear, double dt) const {
+    const double scale = normal.scale(k.overlap, k.diameter);
+    double fn = normal.k_n * k.overlap;
+    if constexpr (Damping::active) fn -= damping.force(k.m_eff, k.v_n);
+    fn *= scale;
+    ContactForce out{fn * k.n, {}};
+    if constexpr (Tangential::active) {
+      out.tangential = tangential.evaluate(k, scale, fn, shear, dt);
+      out.force += out.tangential;
+    }
+    (void)shear;
+    (void)dt;
+    return out;
+  }
+};
+
+}  // namespace dem::contact

@@ -1,0 +1,64 @@
+// Tangential contact forces.
+//
+// CoulombSpring: the elastic tangential displacement Delta s_t of Silbert et al. (2001), Eq. (1)-(3):
+//   F_t = -f(delta/d) (k_t Delta s_t + gamma_t m_eff v_t),  truncated to |F_t| <= mu |F_n|.
+// Delta s_t lives for the contact's lifetime. Each step, in this order (cf. Luding, Granular Matter 10,
+// 235 (2008), Sec. 2.2.2):
+//   1. rotate it into the current tangent plane, keeping its length (the contact frame turns);
+//   2. add v_t dt;
+//   3. evaluate F_t;
+//   4. if |F_t| > mu |F_n|, scale F_t onto the Coulomb cone and reset Delta s_t to the elastic
+//      displacement that the capped force implies (the grains slip).
+// Damped = false removes the gamma_t term at compile time (the paper uses gamma_t = 0).
+//
+// NoTangential: frictionless contacts; no history is stored and no torque is computed.
+#pragma once
+
+#include <cmath>
+
+#include "contact/pair_kinematics.hpp"
+#include "core/vec3.hpp"
+
+namespace dem::contact {
+
+template <bool Damped>
+struct CoulombSpring {
+  static constexpr const char* name = Damped ? "coulomb-damped" : "coulomb";
+  static constexpr bool active = true;
+  double k_t;
+  double gamma_t;  // ignored unless Damped
+  double mu;
+
+  // Updates `shear` (Delta s_t) and returns F_t on i. `scale` is the normal law's f(delta/d) and
+  // `fn` the magnitude of the normal force.
+  Vec3 evaluate(const PairKinematics& k, double scale, double fn, Vec3& shear, double dt) const {
+    // 1. keep Delta s_t in the tangent plane, preserving its length
+    const double s2 = norm2(shear);
+    if (s2 > 0.0) {
+      shear -= dot(shear, k.n) * k.n;
+      const double p2 = norm2(shear);
+      if (p2 > 0.0) shear *= std::sqrt(s2 / p2);
+    }
+    // 2. accumulate the tangential displacement
+    shear += k.v_t * dt;
+    // 3. trial force
+    Vec3 damping{};
+    if constexpr (Damped) damping = (gamma_t * k.m_eff) * k.v_t;
+    Vec3 ft = -scale * (k_t * shear + damping);
+    // 4. Coulomb cap
+    const double ft2 = norm2(ft);
+    const double cap = mu * std::fabs(fn);
+    if (ft2 > cap * cap) {
+      ft *= cap / std::sqrt(ft2);
+      shear = (-1.0 / k_t) * ((1.0 / scale) * ft + damping);
+    }
+    return ft;
+  }
+};
+
+struct NoTangential {
+  static constexpr const char* name = "none";
+  static constexpr bool active = false;
+};
+
+}  // namespace dem::contact

@@ -1,0 +1,47 @@
+#include "measure/block_average.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace dem::measure {
+
+void BlockRatio::resize(std::size_t bins) {
+  for (auto* v : {&num_, &den_, &num_total_, &den_total_, &sum_q_, &sum_q2_}) v->assign(bins, 0.0);
+  n_q_.assign(bins, 0);
+  blocks_ = 0;
+}
+
+void BlockRatio::end_block() {
+  for (std::size_t b = 0; b < num_.size(); ++b) {
+    if (den_[b] > 0.0) {
+      const double q = num_[b] / den_[b];
+      sum_q_[b] += q;
+      sum_q2_[b] += q * q;
+      ++n_q_[b];
+    }
+    num_total_[b] += num_[b];
+    den_total_[b] += den_[b];
+    num_[b] = den_[b] = 0.0;
+  }
+  ++blocks_;
+}
+
+BlockRatio::Result BlockRatio::result() const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Result r;
+  r.mean.assign(num_.size(), nan);
+  r.error.assign(num_.size(), nan);
+  r.den_sum = den_total_;
+  for (std::size_t b = 0; b < num_.size(); ++b) {
+    if (den_total_[b] > 0.0) r.mean[b] = num_total_[b] / den_total_[b];
+    const double n = static_cast<double>(n_q_[b]);
+    if (n_q_[b] >= 2) {
+      const double mean_q = sum_q_[b] / n;
+      const double var = std::max(0.0, (sum_q2_[b] / n - mean_q * mean_q) * n / (n - 1.0));
+      r.error[b] = std::sqrt(var / n);
+    }
+  }
+  return r;
+}
+
+}  // namespace dem::measure

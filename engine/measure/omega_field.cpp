@@ -1,0 +1,97 @@
+#include "measure/omega_field.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/simulation.hpp"
+
+namespace dem::measure {
+
+OmegaField::OmegaField(OmegaGrid grid, long samples_per_block)
+    : grid_(grid),
+      nr_(std::max(1, static_cast<int>(std::ceil(grid.r_max / grid.dr - 1e-9)))),
+      nh_(std::max(1, static_cast<int>(std::ceil(grid.h_max / grid.dh - 1e-9)))),
+      samples_per_block_(std::max(1L, samples_per_block)) {
+  const auto n_field = static_cast<std::size_t>(nr_) * static_cast<std::size_t>(nh_);
+  field_.resize(n_field);
+  surface_.resize(static_cast<std::size_t>(nr_));
+  axial_.resize(static_cast<std::size_t>(nh_));
+  torque_.resize(1);
+  volume_.assign(n_field, 0.0);
+  field_count_.assign(n_field, 0.0);
+  surface_count_.assign(static_cast<std::size_t>(nr_), 0.0);
+  axial_count_.assign(static_cast<std::size_t>(nh_), 0.0);
+}
+
+void OmegaField::observe(const Simulation& sim) {
+  const ParticleStore& p = sim.particles();
+  const double h_surface_layer = grid_.surface_height - grid_.surface_depth;
+  for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
+    const Vec3& x = p.x[i];
+    const Vec3& v = p.v[i];
+    const double r2 = x.x * x.x + x.y * x.y;
+    const double lz = x.x * v.y - x.y * v.x;  // (r x v)_z per unit mass
+    const double r = std::sqrt(r2);
+    const double h = x.z - grid_.z_bottom;
+    const int ir = static_cast<int>(r / grid_.dr);
+    const int ih = static_cast<int>(std::floor(h / grid_.dh));
+    if (ir < nr_ && ih >= 0 && ih < nh_) {
+      const auto b = static_cast<std::size_t>(ih) * static_cast<std::size_t>(nr_) + static_cast<std::size_t>(ir);
+      field_.add(b, lz, r2);
+      volume_[b] += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
+      field_count_[b] += 1.0;
+    }
+    if (h > h_surface_layer && ir < nr_) {
+      surface_.add(static_cast<std::size_t>(ir), lz, r2);
+      surface_count_[static_cast<std::size_t>(ir)] += 1.0;
+    }
+    if (r < grid_.axis_radius && ih >= 0 && ih < nh_) {
+      axial_.add(static_cast<std::size_t>(ih), lz, r2);
+      axial_count_[static_cast<std::size_t>(ih)] += 1.0;
+    }
+  }
+  // Torque of the grains on the rotating disk about the axis: the load the drive must supply.
+  double tz = 0.0;
+  for (std::size_t i = 0; i < p.n_frozen; ++i)
+    if (p.family[i] == Family::frozen_rotating) tz += p.x[i].x * p.f[i].y - p.x[i].y * p.f[i].x + p.t[i].z;
+  torque_.add(0, tz, 1.0);
+
+  if (++samples_ % samples_per_block_ == 0)
+    for (auto* acc : {&field_, &surface_, &axial_, &torque_}) acc->end_block();
+}
+
+OmegaResult OmegaField::result() const {
+  OmegaResult out;
+  out.samples = samples_;
+  out.blocks = static_cast<long>(field_.blocks());
+  for (int k = 0; k <= nr_; ++k) out.r_edges.push_back(k * grid_.dr);
+  for (int k = 0; k <= nh_; ++k) out.h_edges.push_back(k * grid_.dh);
+  const auto f = field_.result();
+  out.omega = f.mean;
+  out.omega_err = f.error;
+  const double per_sample = samples_ > 0 ? 1.0 / static_cast<double>(samples_) : 0.0;
+  out.count.resize(field_count_.size());
+  out.packing_fraction.resize(field_count_.size());
+  for (int ih = 0; ih < nh_; ++ih)
+    for (int ir = 0; ir < nr_; ++ir) {
+      const auto b = static_cast<std::size_t>(ih * nr_ + ir);
+      const double r0 = ir * grid_.dr, r1 = (ir + 1) * grid_.dr;
+      const double bin_volume = std::numbers::pi * (r1 * r1 - r0 * r0) * grid_.dh;
+      out.count[b] = field_count_[b] * per_sample;
+      out.packing_fraction[b] = volume_[b] * per_sample / bin_volume;
+    }
+  const auto s = surface_.result();
+  out.surface_omega = s.mean;
+  out.surface_err = s.error;
+  for (double c : surface_count_) out.surface_count.push_back(c * per_sample);
+  const auto a = axial_.result();
+  out.axial_omega = a.mean;
+  out.axial_err = a.error;
+  for (double c : axial_count_) out.axial_count.push_back(c * per_sample);
+  const auto t = torque_.result();
+  out.drive_torque = t.mean[0];
+  out.drive_torque_err = t.error[0];
+  return out;
+}
+
+}  // namespace dem::measure

@@ -1,0 +1,99 @@
+#include "neighbor/neighbor_list.hpp"
+
+#include <algorithm>
+
+namespace dem {
+
+namespace {
+// The 13 neighbour-cell offsets of a half stencil: those lexicographically after (0, 0, 0) in (z, y, x).
+struct Offset {
+  int dx, dy, dz;
+};
+constexpr Offset kHalfStencil[13] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},   {-1, -1, 1},
+                                     {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1},   {1, 0, 1},
+                                     {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
+}  // namespace
+
+void NeighborList::build(const ParticleStore& p) {
+  const double cutoff = 2.0 * p.max_radius() + skin_;
+  grid_.build(p.x, cutoff);
+  first_.clear();
+  second_.clear();
+  const auto& order = grid_.order();
+  const std::size_t n_frozen = p.n_frozen;
+
+  auto consider = [&](std::uint32_t a, std::uint32_t b) {
+    if (a < n_frozen && b < n_frozen) return;  // frozen grains never interact with each other
+    const double reach = p.radius[a] + p.radius[b] + skin_;
+    if (norm2(p.x[a] - p.x[b]) < reach * reach) {
+      // Orient so that `first` is the lower index: pairs then come grouped by first grain.
+      first_.push_back(std::min(a, b));
+      second_.push_back(std::max(a, b));
+    }
+  };
+
+  for (int iz = 0; iz < grid_.nz(); ++iz)
+    for (int iy = 0; iy < grid_.ny(); ++iy)
+      for (int ix = 0; ix < grid_.nx(); ++ix) {
+        const int c = grid_.index(ix, iy, iz);
+        const std::uint32_t c0 = grid_.start(c), c1 = grid_.start(c + 1);
+        for (std::uint32_t s = c0; s < c1; ++s)
+          for (std::uint32_t u = s + 1; u < c1; ++u) consider(order[s], order[u]);
+        for (const auto& o : kHalfStencil) {
+          const int jx = ix + o.dx, jy = iy + o.dy, jz = iz + o.dz;
+          if (jx < 0 || jy < 0 || jz < 0 || jx >= grid_.nx() || jy >= grid_.ny() || jz >= grid_.nz())
+            continue;
+          const int d = grid_.index(jx, jy, jz);
+          const std::uint32_t d0 = grid_.start(d), d1 = grid_.start(d + 1);
+          for (std::uint32_t s = c0; s < c1; ++s)
+            for (std::uint32_t u = d0; u < d1; ++u) consider(order[s], order[u]);
+        }
+      }
+
+  // Sort pairs by (first, second) so the force loop walks memory in grain order and the list does
+  // not depend on the cell layout.
+  std::vector<std::uint64_t> packed(first_.size());
+  for (std::size_t k = 0; k < packed.size(); ++k) packed[k] = (std::uint64_t{first_[k]} << 32) | second_[k];
+  std::sort(packed.begin(), packed.end());
+  for (std::size_t k = 0; k < packed.size(); ++k) {
+    first_[k] = static_cast<std::uint32_t>(packed[k] >> 32);
+    second_[k] = static_cast<std::uint32_t>(packed[k] & 0xffffffffu);
+  }
+  if (with_history_) shear_.assign(first_.size(), Vec3{});
+  x_at_build_ = p.x;
+  ++builds_;
+}
+
+bool NeighborList::needs_rebuild(const ParticleStore& p) const {
+  if (x_at_build_.size() != p.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
+  return false;
+}
+
+std::vector<HistoryEntry> NeighborList::harvest_history(const ParticleStore& p) const {
+  std::vector<HistoryEntry> out;
+  if (!with_history_) return out;
+  for (std::size_t k = 0; k < first_.size(); ++k) {
+    const Vec3& s = shear_[k];
+    if (s.x == 0.0 && s.y == 0.0 && s.z == 0.0) continue;
+    const std::uint32_t ia = p.id[first_[k]], ib = p.id[second_[k]];
+    out.push_back({pair_key(ia, ib), ia < ib ? s : -s});
+  }
+  std::sort(out.begin(), out.end(), [](const HistoryEntry& a, const HistoryEntry& b) { return a.key < b.key; });
+  return out;
+}
+
+void NeighborList::restore_history(const ParticleStore& p, const std::vector<HistoryEntry>& entries) {
+  if (!with_history_ || entries.empty()) return;
+  for (std::size_t k = 0; k < first_.size(); ++k) {
+    const std::uint32_t ia = p.id[first_[k]], ib = p.id[second_[k]];
+    const std::uint64_t key = pair_key(ia, ib);
+    auto it = std::lower_bound(entries.begin(), entries.end(), key,
+                               [](const HistoryEntry& e, std::uint64_t k2) { return e.key < k2; });
+    if (it != entries.end() && it->key == key) shear_[k] = ia < ib ? it->shear : -it->shear;
+  }
+}
+
+}  // namespace dem

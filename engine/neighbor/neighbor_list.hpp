@@ -1,0 +1,59 @@
+// Half Verlet list of candidate contacts, built from linked cells, with each pair's tangential history
+// stored beside it (no look-up in the force loop).
+//
+// A pair (i, j) is listed if |x_i - x_j| < R_i + R_j + skin and not both grains are frozen. The list
+// stays valid until some grain has moved more than skin/2 since the build. Across a rebuild the history
+// of pairs in contact is carried over by matching grain ids (never indices, which a spatial sort
+// changes): harvest_history() before reordering the grains, build(), then restore_history().
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "neighbor/cell_grid.hpp"
+#include "particles/particle_store.hpp"
+
+namespace dem {
+
+struct HistoryEntry {
+  std::uint64_t key;  // (lower id << 32) | higher id
+  Vec3 shear;         // Delta s_t oriented as for (lower id, higher id)
+};
+
+class NeighborList {
+ public:
+  NeighborList(double skin, bool with_history) : skin_(skin), with_history_(with_history) {}
+
+  void build(const ParticleStore& p);
+  bool needs_rebuild(const ParticleStore& p) const;
+
+  // Pairs currently in contact (non-zero history), keyed by ids and sorted by key.
+  std::vector<HistoryEntry> harvest_history(const ParticleStore& p) const;
+  void restore_history(const ParticleStore& p, const std::vector<HistoryEntry>& entries);
+
+  std::size_t size() const { return first_.size(); }
+  const std::vector<std::uint32_t>& first() const { return first_; }
+  const std::vector<std::uint32_t>& second() const { return second_; }
+  std::vector<Vec3>& shear() { return shear_; }
+  const std::vector<Vec3>& shear() const { return shear_; }
+  bool with_history() const { return with_history_; }
+  double skin() const { return skin_; }
+  const CellGrid& grid() const { return grid_; }
+  long builds() const { return builds_; }
+
+ private:
+  double skin_;
+  bool with_history_;
+  std::vector<std::uint32_t> first_, second_;
+  std::vector<Vec3> shear_;
+  std::vector<Vec3> x_at_build_;
+  CellGrid grid_;
+  long builds_ = 0;
+};
+
+inline std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
+  return a < b ? (std::uint64_t{a} << 32) | b : (std::uint64_t{b} << 32) | a;
+}
+
+}  // namespace dem

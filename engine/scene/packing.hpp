@@ -1,0 +1,38 @@
+// Preparing a pack: settle under gravity, trim to a fill height, and report what was obtained.
+#pragma once
+
+#include "particles/particle_store.hpp"
+#include "sim/simulation.hpp"
+
+namespace dem::scene {
+
+struct SettleParams {
+  double ke_threshold = 1.0e-5;  // kinetic energy per mobile grain at which the pack counts as settled, m g d
+  double min_time = 2.0;         // tau; never stop before (grains are still falling at first)
+  double max_time = 200.0;       // tau; not settled by then is an error
+  double check_interval = 0.5;   // tau between kinetic-energy checks
+};
+
+struct SettleReport {
+  double time = 0.0;             // tau spent settling
+  double ke_per_grain = 0.0;     // at the end
+};
+
+// Runs `sim` (drive off) until the kinetic energy per mobile grain falls below the threshold.
+// Throws InputError if it does not within max_time.
+SettleReport settle(Simulation& sim, const SettleParams& params, Observer* progress = nullptr);
+
+// Keeps the frozen grains and the mobile grains whose centre lies at z <= height.
+ParticleStore trim_to_height(const ParticleStore& p, double height);
+
+struct PackingStats {
+  std::size_t mobile = 0, frozen = 0;
+  double bulk_fraction = 0.0;    // packing fraction of the slab 0.2 H_top .. 0.8 H_top (centre-counted)
+  double surface_height = 0.0;   // V_grains / (bulk_fraction pi R_out^2): the height of an even pack
+  double top_centre = 0.0;       // highest mobile grain centre
+};
+
+// Heights are measured from z = z_bottom (the top of the bottom layer).
+PackingStats packing_stats(const ParticleStore& p, double container_radius, double z_bottom);
+
+}  // namespace dem::scene

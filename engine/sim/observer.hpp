@@ -1,0 +1,15 @@
+// A hook the step loop calls every `every` steps. Measurements, progress reports and snapshot writers
+// implement it, so the simulation needs to know nothing about them.
+#pragma once
+
+namespace dem {
+
+class Simulation;
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void observe(const Simulation& sim) = 0;
+};
+
+}  // namespace dem

@@ -1,0 +1,126 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "integrate/velocity_verlet.hpp"
+
+namespace dem {
+
+Simulation::Simulation(ParticleStore particles, SimulationParams params)
+    : p_(std::move(particles)),
+      params_(params),
+      forces_(make_force_field(params.contact, params.walls, params.gravity)),
+      neighbors_(params.skin, forces_->has_history()),
+      guard_(params.guard, params.contact, params.walls) {
+  prepare();
+}
+
+void Simulation::reset_particles(ParticleStore particles) {
+  p_ = std::move(particles);
+  neighbors_ = NeighborList(params_.skin, forces_->has_history());
+  prepare();
+}
+
+void Simulation::refresh() {
+  const auto history = neighbors_.harvest_history(p_);
+  relist();
+  neighbors_.restore_history(p_, history);
+}
+
+void Simulation::reorder(const std::vector<std::uint32_t>& order) {
+  const auto history = neighbors_.harvest_history(p_);
+  p_.permute(order);
+  relist();
+  neighbors_.restore_history(p_, history);
+}
+
+void Simulation::clear_contact_history() {
+  for (auto& s : neighbors_.shear()) s = Vec3{};
+}
+
+void Simulation::relist() {
+  sort_by_cell();
+  neighbors_.build(p_);
+  guard_.check_containment(p_, step_, params_.dt);
+}
+
+void Simulation::prepare() {
+  if (forces_->has_history() && !params_.walls.empty() && p_.wall_shear.empty())
+    p_.enable_wall_history(walls::WallSet::slots);
+  drive_.apply(p_, step_, params_.dt);
+  sort_by_cell();
+  neighbors_.build(p_);
+  contacts_.reset();
+  forces_->compute(p_, neighbors_, 0.0, contacts_);  // dt = 0: prime forces without advancing history
+  guard_.check_containment(p_, step_, params_.dt);
+  guard_.check_step(p_, step_, params_.dt, {}, contacts_);
+}
+
+void Simulation::add_observer(Observer* obs, long every) { observers_.push_back({obs, std::max(1L, every)}); }
+
+void Simulation::start_drive(double omega) {
+  // Re-reference the rotating grains at their current positions so the motion stays continuous.
+  for (std::size_t i = 0; i < p_.n_frozen; ++i)
+    if (p_.family[i] == Family::frozen_rotating) p_.x_ref[i] = p_.x[i];
+  drive_.omega = omega;
+  drive_.start_step = step_;
+  drive_.apply(p_, step_, params_.dt);
+}
+
+void Simulation::stop_drive() {
+  for (std::size_t i = 0; i < p_.n_frozen; ++i)
+    if (p_.family[i] == Family::frozen_rotating) p_.x_ref[i] = p_.x[i];
+  drive_ = {};
+  drive_.apply(p_, step_, params_.dt);
+}
+
+void Simulation::run(long n_steps) {
+  const double dt = params_.dt;
+  for (long k = 0; k < n_steps; ++k) {
+    integrate::kick_drift(p_, dt);
+    ++step_;
+    if (drive_.running()) drive_.apply(p_, step_, dt);
+    if (neighbors_.needs_rebuild(p_)) rebuild();
+    contacts_.reset();
+    forces_->compute(p_, neighbors_, dt, contacts_);
+    const integrate::SpeedReport speed = integrate::kick(p_, dt);
+    guard_.check_step(p_, step_, dt, speed, contacts_);
+    for (const Hook& h : observers_)
+      if (step_ % h.every == 0) h.obs->observe(*this);
+  }
+}
+
+void Simulation::rebuild() {
+  guard_.check_containment(p_, step_, params_.dt);
+  const auto history = neighbors_.harvest_history(p_);
+  if (params_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= params_.sort_every_rebuilds) {
+    sort_by_cell();
+    rebuilds_since_sort_ = 0;
+  }
+  neighbors_.build(p_);
+  neighbors_.restore_history(p_, history);
+}
+
+void Simulation::sort_by_cell() {
+  // Grains near in space become near in memory; frozen grains stay in front. Ties keep the current
+  // order, so the permutation is deterministic.
+  CellGrid grid;
+  grid.build(p_.x, 2.0 * p_.max_radius() + params_.skin);
+  const auto& cell = grid.cell_of_point();
+  std::vector<std::uint32_t> order(p_.size());
+  std::iota(order.begin(), order.end(), 0u);
+  auto by_cell = [&](std::uint32_t a, std::uint32_t b) { return cell[a] < cell[b]; };
+  std::stable_sort(order.begin(), order.begin() + static_cast<long>(p_.n_frozen), by_cell);
+  std::stable_sort(order.begin() + static_cast<long>(p_.n_frozen), order.end(), by_cell);
+  p_.permute(order);
+}
+
+double Simulation::kinetic_energy_per_mobile() const {
+  double e = 0.0;
+  for (std::size_t i = p_.n_frozen; i < p_.size(); ++i)
+    e += 0.5 * p_.mass[i] * norm2(p_.v[i]) + 0.5 / p_.inv_inertia[i] * norm2(p_.w[i]);
+  return p_.n_mobile() ? e / static_cast<double>(p_.n_mobile()) : 0.0;
+}
+
+}  // namespace dem

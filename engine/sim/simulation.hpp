@@ -1,0 +1,91 @@
+// The step loop: velocity Verlet, prescribed drive, Verlet-list maintenance with spatial sorting,
+// force evaluation and the stability guard. Knows nothing of files, specs or MPI.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "contact/contact_params.hpp"
+#include "integrate/rotating_drive.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "particles/particle_store.hpp"
+#include "sim/contact_stats.hpp"
+#include "sim/force_field.hpp"
+#include "sim/observer.hpp"
+#include "sim/stability_guard.hpp"
+#include "walls/wall_set.hpp"
+
+namespace dem {
+
+struct SimulationParams {
+  double dt = 1.0e-4;              // tau
+  Vec3 gravity{0.0, 0.0, -1.0};    // g
+  double skin = 0.2;               // Verlet skin, d
+  int sort_every_rebuilds = 20;    // reorder grains by cell every this many list builds (0: never)
+  contact::ContactParams contact;
+  walls::WallSet walls;
+  GuardParams guard;
+};
+
+class Simulation {
+ public:
+  Simulation(ParticleStore particles, SimulationParams params);
+
+  // Advances n steps, calling each observer every `every` steps (counted on the global step number).
+  void run(long n_steps);
+  void add_observer(Observer* obs, long every);
+  void clear_observers() { observers_.clear(); }
+
+  // Starts (or restarts) the bottom's rotation at angular velocity omega from the current step.
+  void start_drive(double omega);
+  void stop_drive();
+
+  // Replaces the grain set (e.g. after trimming); forces and lists are recomputed.
+  void reset_particles(ParticleStore particles);
+
+  const ParticleStore& particles() const { return p_; }
+  // Direct access for setting up states (tests, restarts). Changing positions by more than skin/2
+  // requires refresh() before the next step. Never reorder through it: use reorder().
+  ParticleStore& mutable_particles() { return p_; }
+  // Rebuilds the neighbour list after external changes to the grains' positions. Contact histories
+  // and the last step's forces are kept (the next step recomputes forces as usual), so a refresh
+  // does not perturb the trajectory.
+  void refresh();
+  // Forgets every grain-grain contact history (tests use it to show what losing history does).
+  void clear_contact_history();
+  // Reorders the grains in memory (new index k takes old index order[k]; frozen grains stay in front),
+  // keeping contact histories.
+  void reorder(const std::vector<std::uint32_t>& order);
+  const SimulationParams& params() const { return params_; }
+  const integrate::RotatingDrive& drive() const { return drive_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const ForceField& forces() const { return *forces_; }
+  const ContactStats& last_contacts() const { return contacts_; }
+  long step() const { return step_; }
+  double time() const { return static_cast<double>(step_) * params_.dt; }
+  long neighbor_builds() const { return neighbors_.builds(); }
+  double kinetic_energy_per_mobile() const;  // translational + rotational, m g d
+
+ private:
+  void prepare();             // sort, list, prime forces: for a new grain set
+  void relist();              // sort, list, keep histories and forces
+  void rebuild();
+  void sort_by_cell();
+
+  ParticleStore p_;
+  SimulationParams params_;
+  std::unique_ptr<ForceField> forces_;
+  NeighborList neighbors_;
+  StabilityGuard guard_;
+  integrate::RotatingDrive drive_;
+  ContactStats contacts_;
+  long step_ = 0;
+  long rebuilds_since_sort_ = 0;
+  struct Hook {
+    Observer* obs;
+    long every;
+  };
+  std::vector<Hook> observers_;
+};
+
+}  // namespace dem

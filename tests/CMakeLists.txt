@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# shear3d_add_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its cases
+# discovered into CTest with the given label (unit | physics | io | cli).
+function(shear3d_add_test name label)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE shear3d_physics ${T_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+shear3d_add_test(test_hertz_collision physics SOURCES physics/test_hertz_collision.cpp)
+shear3d_add_test(test_restitution physics SOURCES physics/test_restitution.cpp)
+shear3d_add_test(test_sliding_friction physics SOURCES physics/test_sliding_friction.cpp)
+shear3d_add_test(test_tangential_spring unit SOURCES unit/test_tangential_spring.cpp)
+shear3d_add_test(test_neighbor_list unit SOURCES unit/test_neighbor_list.cpp)
+shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp)

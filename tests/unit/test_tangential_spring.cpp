@@ -1,0 +1,153 @@
+// The tangential law in isolation (contact/tangential_law.hpp), then its history inside a simulation
+// across neighbour-list rebuilds and grain reordering.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "core/rng.hpp"
+#include "scene/insertion.hpp"
+#include "support/assert_close.hpp"
+#include "support/scenes.hpp"
+
+namespace dem {
+namespace {
+
+using Law = contact::ContactLaw<contact::HertzNormal, contact::ViscousNormalDamping, contact::CoulombSpring<false>>;
+
+Law paper_law() {
+  const contact::ContactParams c;
+  return Law{{c.k_n}, {c.gamma_n}, {c.k_t, 0.0, c.mu}};
+}
+
+contact::PairKinematics resting_contact(double overlap, Vec3 v_t) {
+  return {{0, 0, 1}, overlap, 1.0, 0.5, 0.0, v_t};
+}
+
+TEST(TangentialSpring, BelowCoulombLimitIsLinearInAccumulatedDisplacement) {
+  // F_t = -sqrt(delta/d) k_t sum(v_t dt) exactly while |F_t| < mu |F_n|.
+  const Law law = paper_law();
+  const double overlap = 1e-3, dt = 1e-4;
+  const Vec3 v_t{1e-3, 2e-3, 0};
+  Vec3 shear{};
+  contact::ContactForce f{};
+  const int steps = 50;
+  for (int k = 0; k < steps; ++k) f = law.evaluate(resting_contact(overlap, v_t), shear, dt);
+  const double scale = std::sqrt(overlap);
+  const Vec3 expected = -scale * law.tangential.k_t * (steps * dt) * v_t;
+  const double fn = scale * law.normal.k_n * overlap;
+  ASSERT_LT(norm(expected), 0.5 * law.tangential.mu * fn);  // the setup really is below the limit
+  EXPECT_CLOSE_REL(f.tangential.x, expected.x, 1e-12);      // round-off only
+  EXPECT_CLOSE_REL(f.tangential.y, expected.y, 1e-12);
+  EXPECT_DOUBLE_EQ(f.tangential.z, 0.0);
+  EXPECT_CLOSE_REL(f.force.z, fn, 1e-12);
+}
+
+TEST(TangentialSpring, CoulombCapHoldsAndHistoryIsElasticPart) {
+  const Law law = paper_law();
+  const double overlap = 1e-3;
+  Vec3 shear{};
+  const Vec3 v_t{1.0, 0, 0};
+  contact::ContactForce f{};
+  for (int k = 0; k < 100; ++k) f = law.evaluate(resting_contact(overlap, v_t), shear, 1e-4);
+  const double fn = std::sqrt(overlap) * law.normal.k_n * overlap;
+  EXPECT_CLOSE_REL(norm(f.tangential), law.tangential.mu * fn, 1e-12);
+  EXPECT_LT(f.tangential.x, 0.0);  // opposes the sliding
+  // The stored displacement is exactly what the capped force implies: F_t = -sqrt(delta) k_t s.
+  EXPECT_CLOSE_REL(-std::sqrt(overlap) * law.tangential.k_t * shear.x, f.tangential.x, 1e-12);
+}
+
+TEST(TangentialSpring, HistoryFollowsTheTurningContactPlaneAndKeepsItsLength) {
+  // Rotate the normal by 30 degrees about y with no new tangential motion: the displacement is
+  // brought back into the new tangent plane with its length unchanged (Luding 2008).
+  const Law law = paper_law();
+  Vec3 shear{2e-4, 0, 0};
+  const double a = std::numbers::pi / 6;
+  contact::PairKinematics k = resting_contact(1e-3, {});
+  k.n = {std::sin(a), 0, std::cos(a)};
+  law.evaluate(k, shear, 1e-4);
+  EXPECT_NEAR(dot(shear, k.n), 0.0, 1e-18);
+  EXPECT_CLOSE_REL(norm(shear), 2e-4, 1e-12);
+}
+
+// A settled pack of ~100 grains in a small frictional cylinder, then tipped (gravity tilted by 17 deg):
+// many contacts hold static friction, so their histories carry real load.
+ParticleStore settled_pack() {
+  ParticleStore p;
+  Rng rng(7);
+  scene::InsertionParams ins;
+  ins.container_radius = 3.0;
+  ins.z_min = 0.55;
+  ins.count = 100;
+  ins.polydispersity = 0.1;
+  scene::insert_grains(p, ins, rng, 0);
+  SimulationParams sp;
+  sp.walls.cylinder = walls::CylinderWall{3.0};
+  sp.walls.floor = walls::PlaneWall{0.0};
+  Simulation sim(std::move(p), sp);
+  sim.run(30000);
+  return sim.particles();
+}
+
+SimulationParams tipped(double skin, int sort_every) {
+  SimulationParams sp;
+  sp.walls.cylinder = walls::CylinderWall{3.0};
+  sp.walls.floor = walls::PlaneWall{0.0};
+  sp.gravity = {0.3, 0.0, -1.0};
+  sp.skin = skin;
+  sp.sort_every_rebuilds = sort_every;
+  return sp;
+}
+
+// Positions after `steps`, indexed by grain id.
+std::vector<Vec3> positions_by_id(const Simulation& sim) {
+  std::vector<Vec3> out(sim.particles().size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[sim.particles().id[i]] = sim.particles().x[i];
+  return out;
+}
+
+TEST(TangentialSpring, HistorySurvivesRebuildsAndReordering) {
+  // Reference: a skin so wide the list is never rebuilt. Test: a skin of 1e-6 d rebuilds the list
+  // every few steps and re-sorts the grains at every rebuild, which changes the summation order, so
+  // the runs may differ by round-off (1e-9 d allows for its growth over 5,000 steps). Had the history
+  // been lost at a rebuild, the static friction there would vanish: see the next test for the size.
+  const ParticleStore start = settled_pack();
+  Simulation ref(start, tipped(0.5, 0));
+  Simulation test(start, tipped(1e-6, 1));
+  ref.run(5000);
+  test.run(2500);
+  // Midway, shuffle the grains in memory (as a migration or restart would) and carry on.
+  std::vector<std::uint32_t> order(test.particles().size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(order.size() - 1 - k);
+  test.reorder(order);
+  test.run(2500);
+  EXPECT_LT(ref.neighbor_builds(), 20);
+  EXPECT_GT(test.neighbor_builds(), 1000);
+  const auto a = positions_by_id(ref), b = positions_by_id(test);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, norm(a[k] - b[k]));
+  std::printf("[measured] %ld rebuilds vs %ld; largest position difference %.3g d\n", test.neighbor_builds(),
+              ref.neighbor_builds(), worst);
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(TangentialSpring, LosingHistoryWouldBeDetected) {
+  // Dropping all pair histories once, midway, must move grains by far more than the 1e-9 d above.
+  const ParticleStore start = settled_pack();
+  Simulation ref(start, tipped(0.5, 0));
+  Simulation lossy(start, tipped(0.5, 0));
+  ref.run(5000);
+  lossy.run(2500);
+  lossy.clear_contact_history();  // what a rebuild that lost the histories would do
+  lossy.run(2500);
+  const auto a = positions_by_id(ref), b = positions_by_id(lossy);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, norm(a[k] - b[k]));
+  std::printf("[measured] history dropped once: largest position difference %.3g d\n", worst);
+  EXPECT_GT(worst, 1e-7);
+}
+
+}  // namespace
+}  // namespace dem
