@@ -7,8 +7,8 @@ namespace dem::scene {
 
 double ring_spacing(const BottomLayerParams& b) {
   const double nominal = 0.5 * std::sqrt(3.0) * b.diameter;
-  // R_s = (K + 1/2) s_r with K rings inside the split.
-  const double k = std::max(0.0, std::round(b.split_radius / nominal - 0.5));
+  // R_s = (K + 1/2) s_r with K rings inside the split; the ceiling keeps s_r <= sqrt(3)/2 d_b.
+  const double k = std::max(0.0, std::ceil(b.split_radius / nominal - 0.5));
   return b.split_radius / (k + 0.5);
 }
 

@@ -3,8 +3,8 @@
 // Why rings and not the lowest layer of a random packing: grains that sink into the holes of a random
 // layer near r = R_s get ground between rotating and resting bottom grains and shot out of the cell
 // (seen in LAMMPS at R_s = 10 d). Rings are spaced radially by s_r ~ sqrt(3)/2 d_b and, within a ring,
-// by at least d_b, so the widest hole has an inscribed radius below 0.17 d_b whatever the rings'
-// relative rotation: no grain of diameter >= 0.5 d_b fits into the layer, including at the split,
+// by at least d_b, so the widest hole (tested: every point of the layer lies within 0.7 d_b of a bottom
+// centre, whatever the rings' relative rotation) keeps any grain of diameter >= 0.4 d_b out of the layer, including at the split,
 // which is placed midway between two rings. Each ring has a random phase, so the layer is rough.
 // Grains with r < R_s rotate with the disk; the others rest.
 #pragma once
@@ -23,7 +23,7 @@ struct BottomLayerParams {
   double z_center = -0.5; // height of the bottom grains' centres (their tops at z_center + d_b/2)
 };
 
-// Radial spacing of the rings: close to sqrt(3)/2 d_b, adjusted so that R_s falls midway between rings.
+// Radial spacing of the rings: at most sqrt(3)/2 d_b, adjusted so that R_s falls midway between rings.
 double ring_spacing(const BottomLayerParams& params);
 
 // Appends the layer's grains (ids from first_id on) and returns how many were added.

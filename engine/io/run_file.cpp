@@ -1,0 +1,279 @@
+#include "io/run_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <type_traits>
+
+#include "io/atomic_file.hpp"
+#include "io/h5_file.hpp"
+
+namespace dem::io {
+
+namespace {
+
+using scene::CellConfig;
+
+constexpr const char* kFormat = "shear3d-run";
+constexpr std::int64_t kFormatVersion = 1;
+
+// Every CellConfig field, once: f(section, name, value) with section "" (top level), "contact" or
+// "guard". Both the JSON and the /parameters attributes come from this list.
+template <class F>
+void visit_config(const CellConfig& c, F&& f) {
+  f("", "split_radius", c.split_radius);
+  f("", "outer_radius", c.outer_radius);
+  f("", "fill_height", c.fill_height);
+  f("", "bottom_diameter", c.bottom_diameter);
+  f("", "floor", c.floor);
+  f("", "diameter", c.diameter);
+  f("", "polydispersity", c.polydispersity);
+  f("contact", "normal_law", c.contact.normal_law);
+  f("contact", "k_n", c.contact.k_n);
+  f("contact", "k_t", c.contact.k_t);
+  f("contact", "gamma_n", c.contact.gamma_n);
+  f("contact", "gamma_t", c.contact.gamma_t);
+  f("contact", "mu", c.contact.mu);
+  f("contact", "mu_wall", c.contact.mu_wall);
+  f("", "omega", c.omega);
+  f("", "gravity", c.gravity);
+  f("", "dt", c.dt);
+  f("", "skin", c.skin);
+  f("", "sort_every_rebuilds", c.sort_every_rebuilds);
+  f("guard", "max_overlap_ratio", c.guard.max_overlap_ratio);
+  f("guard", "max_speed", c.guard.max_speed);
+  f("guard", "escape_margin", c.guard.escape_margin);
+  f("", "settle_ke_threshold", c.settle_ke_threshold);
+  f("", "settle_max_time", c.settle_max_time);
+  f("", "settle_check_interval", c.settle_check_interval);
+  f("", "transient_time", c.transient_time);
+  f("", "average_time", c.average_time);
+  f("", "sample_interval", c.sample_interval);
+  f("", "blocks", c.blocks);
+  f("", "bin_dr", c.bin_dr);
+  f("", "bin_dh", c.bin_dh);
+  f("", "surface_depth", c.surface_depth);
+  f("", "axis_radius", c.axis_radius);
+  f("", "snapshot_interval", c.snapshot_interval);
+  f("", "seed", c.seed);
+}
+// A new CellConfig field changes its size: add it to visit_config, then update this number.
+static_assert(sizeof(CellConfig) == 304, "CellConfig changed: record the new field in visit_config");
+
+std::string config_json(const CellConfig& c) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  visit_config(c, [&](const std::string& section, const char* name, const auto& value) {
+    if (section.empty())
+      j[name] = value;
+    else
+      j[section][name] = value;
+  });
+  return j.dump(2);
+}
+
+void write_config_attributes(H5File& f, const std::string& group, const CellConfig& c) {
+  visit_config(c, [&](const std::string& section, const char* name, const auto& value) {
+    const std::string attr = section == "guard" ? "guard_" + std::string(name) : std::string(name);
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, bool>)
+      f.set_attribute(group, attr, std::int64_t{value ? 1 : 0});
+    else
+      f.set_attribute(group, attr, value);
+  });
+}
+
+std::vector<double> centres(const std::vector<double>& edges) {
+  std::vector<double> c;
+  for (std::size_t k = 0; k + 1 < edges.size(); ++k) c.push_back(0.5 * (edges[k] + edges[k + 1]));
+  return c;
+}
+
+void require_size(const std::vector<double>& v, std::size_t n, const char* name) {
+  if (v.size() != n)
+    throw std::runtime_error(std::string("write_run_file: ") + name + " has " + std::to_string(v.size()) +
+                             " values, the bins need " + std::to_string(n));
+}
+
+void validate(const measure::OmegaResult& o) {
+  if (o.r_edges.size() < 2 || o.h_edges.size() < 2)
+    throw std::runtime_error("write_run_file: the result needs at least one radial and one height bin");
+  const std::size_t nr = o.r_edges.size() - 1, nh = o.h_edges.size() - 1;
+  require_size(o.omega, nr * nh, "omega");
+  require_size(o.omega_err, nr * nh, "omega_err");
+  require_size(o.count, nr * nh, "count");
+  require_size(o.packing_fraction, nr * nh, "packing_fraction");
+  for (const auto* v : {&o.surface_omega, &o.surface_err, &o.surface_count}) require_size(*v, nr, "surface profile");
+  for (const auto* v : {&o.axial_omega, &o.axial_err, &o.axial_count}) require_size(*v, nh, "axial profile");
+}
+
+void write_with_unit(H5File& f, const std::string& path, const std::vector<double>& v,
+                     const std::vector<std::size_t>& dims, const char* unit) {
+  f.write_doubles(path, v, dims);
+  f.set_attribute(path, "unit", unit);
+}
+
+// Stage names become group names: HDF5 reserves '/', and "." names the current group.
+std::string stage_group(const std::string& name, std::size_t index) {
+  std::string s = name;
+  for (char& ch : s)
+    if (ch == '/') ch = '_';
+  if (s.empty() || s == "." || s == "..") s = "stage" + std::to_string(index);
+  return "/timing/" + s;
+}
+
+void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata& meta) {
+  const auto& o = r.omega;
+  const std::size_t nr = o.r_edges.size() - 1, nh = o.h_edges.size() - 1;
+
+  f.set_attribute("/", "format", kFormat);
+  f.set_attribute("/", "format_version", kFormatVersion);
+  f.set_attribute("/", "code_revision", meta.code_revision);
+  f.set_attribute("/", "seed", meta.seed);
+  f.set_attribute("/", "started_utc", meta.started_utc);
+  f.set_attribute("/", "finished_utc", meta.finished_utc);
+  f.set_attribute("/", "wall_s", r.wall_s);
+  f.set_attribute("/", "particle_steps_per_s", r.particle_steps_per_s);
+  f.set_attribute("/", "effects", r.effects);
+  f.set_attribute("/", "command_line", meta.command_line);
+  f.set_attribute("/", "neighbor_builds", static_cast<std::int64_t>(r.neighbor_builds));
+
+  f.create_group("/parameters");
+  write_config_attributes(f, "/parameters", r.config);
+  f.write_string("/parameters/spec", meta.spec_text);
+  f.set_attribute("/parameters/spec", "path", meta.spec_path);
+  f.write_string("/parameters/config", config_json(r.config));
+
+  write_with_unit(f, "/bins/r_edges", o.r_edges, {o.r_edges.size()}, "d");
+  write_with_unit(f, "/bins/h_edges", o.h_edges, {o.h_edges.size()}, "d");
+
+  const std::vector<std::size_t> grid{nh, nr};
+  write_with_unit(f, "/field/omega", o.omega, grid, "sqrt(g/d)");
+  write_with_unit(f, "/field/omega_err", o.omega_err, grid, "sqrt(g/d)");
+  write_with_unit(f, "/field/count", o.count, grid, "grains per sample");
+  write_with_unit(f, "/field/packing_fraction", o.packing_fraction, grid, "1");
+
+  f.create_group("/profiles/surface");
+  f.set_attribute("/profiles/surface", "surface_height", r.packing.surface_height);
+  f.set_attribute("/profiles/surface", "surface_depth", r.config.surface_depth);
+  write_with_unit(f, "/profiles/surface/r_centers", centres(o.r_edges), {nr}, "d");
+  write_with_unit(f, "/profiles/surface/omega", o.surface_omega, {nr}, "sqrt(g/d)");
+  write_with_unit(f, "/profiles/surface/omega_err", o.surface_err, {nr}, "sqrt(g/d)");
+  write_with_unit(f, "/profiles/surface/count", o.surface_count, {nr}, "grains per sample");
+
+  f.create_group("/profiles/axial");
+  f.set_attribute("/profiles/axial", "axis_radius", r.config.axis_radius);
+  write_with_unit(f, "/profiles/axial/h_centers", centres(o.h_edges), {nh}, "d");
+  write_with_unit(f, "/profiles/axial/omega", o.axial_omega, {nh}, "sqrt(g/d)");
+  write_with_unit(f, "/profiles/axial/omega_err", o.axial_err, {nh}, "sqrt(g/d)");
+  write_with_unit(f, "/profiles/axial/count", o.axial_count, {nh}, "grains per sample");
+
+  f.create_group("/packing");
+  f.set_attribute("/packing", "mobile", static_cast<std::int64_t>(r.packing.mobile));
+  f.set_attribute("/packing", "frozen", static_cast<std::int64_t>(r.packing.frozen));
+  f.set_attribute("/packing", "bulk_fraction", r.packing.bulk_fraction);
+  f.set_attribute("/packing", "surface_height", r.packing.surface_height);
+  f.set_attribute("/packing", "top_centre", r.packing.top_centre);
+
+  f.create_group("/settle");
+  f.set_attribute("/settle", "time", r.settle.time);
+  f.set_attribute("/settle", "ke_per_grain", r.settle.ke_per_grain);
+
+  f.create_group("/drive");
+  f.set_attribute("/drive", "torque", o.drive_torque);
+  f.set_attribute("/drive", "torque_err", o.drive_torque_err);
+
+  f.create_group("/measurement");
+  f.set_attribute("/measurement", "samples", static_cast<std::int64_t>(o.samples));
+  f.set_attribute("/measurement", "blocks", static_cast<std::int64_t>(o.blocks));
+
+  f.create_group("/timing");
+  for (std::size_t k = 0; k < r.stages.size(); ++k) {
+    const auto& s = r.stages[k];
+    const std::string g = stage_group(s.name, k);
+    if (f.exists(g)) throw std::runtime_error("write_run_file: two timing stages named '" + s.name + "'");
+    f.create_group(g);
+    f.set_attribute(g, "index", static_cast<std::int64_t>(k));
+    f.set_attribute(g, "steps", static_cast<std::int64_t>(s.steps));
+    f.set_attribute(g, "wall_s", s.wall_s);
+    f.set_attribute(g, "particle_steps_per_s", s.particle_steps_per_s);
+  }
+}
+
+// A 1-D dataset of the expected length (n == 0: any length).
+std::vector<double> read_vector(const H5File& f, const std::string& path, std::size_t n = 0) {
+  auto a = f.read_doubles(path);
+  if (a.dims.size() != 1 || (n != 0 && a.dims[0] != n))
+    throw std::runtime_error("read_run_file: " + path + " has an unexpected shape in " + f.path().string());
+  return std::move(a.values);
+}
+
+std::vector<double> read_grid(const H5File& f, const std::string& path, std::size_t nh, std::size_t nr) {
+  auto a = f.read_doubles(path);
+  if (a.dims != std::vector<std::size_t>{nh, nr})
+    throw std::runtime_error("read_run_file: " + path + " is not [n_h][n_r] in " + f.path().string());
+  return std::move(a.values);
+}
+
+}  // namespace
+
+void write_run_file(const std::filesystem::path& path, const scene::CellRunResult& result, const RunMetadata& meta) {
+  validate(result.omega);
+  AtomicPath out(path);
+  H5File f = H5File::create(out.temp());
+  write_contents(f, result, meta);
+  f.close();
+  out.commit();
+}
+
+RunFileData read_run_file(const std::filesystem::path& path) {
+  const H5File f = H5File::open_read(path);
+  if (!f.has_attribute("/", "format") || f.read_attribute_string("/", "format") != kFormat)
+    throw std::runtime_error("read_run_file: " + path.string() + " is not a " + kFormat + " file");
+  RunFileData d;
+  d.format_version = f.read_attribute_int64("/", "format_version");
+  if (d.format_version != kFormatVersion)
+    throw std::runtime_error("read_run_file: " + path.string() + " has format_version " +
+                             std::to_string(d.format_version) + ", this build reads " + std::to_string(kFormatVersion));
+  d.code_revision = f.read_attribute_string("/", "code_revision");
+  d.seed = f.read_attribute_uint64("/", "seed");
+  d.config_json = f.read_string("/parameters/config");
+  d.spec_text = f.read_string("/parameters/spec");
+
+  d.r_edges = read_vector(f, "/bins/r_edges");
+  d.h_edges = read_vector(f, "/bins/h_edges");
+  if (d.r_edges.size() < 2 || d.h_edges.size() < 2)
+    throw std::runtime_error("read_run_file: " + path.string() + " has no bins");
+  d.n_r = d.r_edges.size() - 1;
+  d.n_h = d.h_edges.size() - 1;
+  d.omega = read_grid(f, "/field/omega", d.n_h, d.n_r);
+  d.omega_err = read_grid(f, "/field/omega_err", d.n_h, d.n_r);
+  d.count = read_grid(f, "/field/count", d.n_h, d.n_r);
+  d.packing_fraction = read_grid(f, "/field/packing_fraction", d.n_h, d.n_r);
+
+  const auto read_profile = [&](const std::string& g, const char* centres_name, std::size_t n) {
+    RunProfile p;
+    p.centers = read_vector(f, g + "/" + centres_name, n);
+    p.omega = read_vector(f, g + "/omega", n);
+    p.omega_err = read_vector(f, g + "/omega_err", n);
+    p.count = read_vector(f, g + "/count", n);
+    return p;
+  };
+  d.surface = read_profile("/profiles/surface", "r_centers", d.n_r);
+  d.axial = read_profile("/profiles/axial", "h_centers", d.n_h);
+  d.surface_depth = f.read_attribute_double("/profiles/surface", "surface_depth");
+  d.axis_radius = f.read_attribute_double("/profiles/axial", "axis_radius");
+
+  d.packing.mobile = static_cast<std::size_t>(f.read_attribute_int64("/packing", "mobile"));
+  d.packing.frozen = static_cast<std::size_t>(f.read_attribute_int64("/packing", "frozen"));
+  d.packing.bulk_fraction = f.read_attribute_double("/packing", "bulk_fraction");
+  d.packing.surface_height = f.read_attribute_double("/packing", "surface_height");
+  d.packing.top_centre = f.read_attribute_double("/packing", "top_centre");
+
+  d.drive_torque = f.read_attribute_double("/drive", "torque");
+  d.drive_torque_err = f.read_attribute_double("/drive", "torque_err");
+  d.samples = static_cast<long>(f.read_attribute_int64("/measurement", "samples"));
+  d.blocks = static_cast<long>(f.read_attribute_int64("/measurement", "blocks"));
+  return d;
+}
+
+}  // namespace dem::io

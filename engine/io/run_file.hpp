@@ -1,0 +1,84 @@
+// The run file: one HDF5 file per split-bottom cell run holding the measured fields and everything
+// needed to reproduce and judge them. Written atomically (temp file + rename), so a file at the final
+// path is always complete. Reduced units throughout: d (length), m, g; sqrt(d/g) (time tau).
+//
+// Layout (format "shear3d-run", format_version 1). Arrays are float64, [n_h][n_r] is row-major with
+// one row per height bin; empty bins hold NaN. Integers are int64 unless noted.
+//   /                  attrs  format = "shear3d-run", format_version = 1, code_revision, seed (uint64),
+//                             started_utc, finished_utc (ISO 8601 strings), wall_s (s, whole run),
+//                             particle_steps_per_s (driven stages), effects (active physics),
+//                             command_line, neighbor_builds
+//   /parameters        attrs  every CellConfig field by name (split_radius, outer_radius, fill_height,
+//                             bottom_diameter, floor (0/1), diameter, polydispersity, normal_law (string),
+//                             k_n, k_t, gamma_n, gamma_t, mu, mu_wall, omega, gravity, dt, skin,
+//                             sort_every_rebuilds, guard_max_overlap_ratio, guard_max_speed,
+//                             guard_escape_margin, settle_ke_threshold, settle_max_time,
+//                             settle_check_interval, transient_time, average_time, sample_interval,
+//                             blocks, bin_dr, bin_dh, surface_depth, axis_radius, snapshot_interval,
+//                             seed (uint64)); units as in scene/cell_config.hpp
+//   /parameters/spec   string: the resolved spec text; attr path (the spec file it came from)
+//   /parameters/config string: the CellConfig as a JSON object, every field, with nested "contact"
+//                             and "guard" objects
+//   /bins/r_edges      [n_r + 1] radial bin edges, d
+//   /bins/h_edges      [n_h + 1] height bin edges, d, from the top of the bottom layer
+//   /field/omega       [n_h][n_r] azimuthal angular velocity, unit "sqrt(g/d)"
+//   /field/omega_err   [n_h][n_r] its block-average standard error, "sqrt(g/d)"
+//   /field/count       [n_h][n_r] mean grains per bin per sample, "grains per sample"
+//   /field/packing_fraction [n_h][n_r] centre-counted, "1"
+//   /profiles/surface  attrs surface_height (H_s, d), surface_depth (d)
+//                      r_centers [n_r] (d), omega, omega_err [n_r] (sqrt(g/d)), count [n_r]
+//   /profiles/axial    attrs axis_radius (d)
+//                      h_centers [n_h] (d), omega, omega_err [n_h] (sqrt(g/d)), count [n_h]
+//   /packing           attrs mobile, frozen, bulk_fraction (1), surface_height (d), top_centre (d)
+//   /settle            attrs time (tau), ke_per_grain (m g d)
+//   /drive             attrs torque, torque_err (m g d, on the rotating disk)
+//   /measurement       attrs samples, blocks
+//   /timing/<stage>    attrs index (stage order), steps, wall_s (s), particle_steps_per_s;
+//                      '/' in a stage name becomes '_'
+// Every dataset carries a `unit` attribute.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene/cell_run.hpp"
+
+namespace dem::io {
+
+struct RunMetadata {
+  std::string code_revision, spec_text, spec_path, command_line, started_utc, finished_utc;
+  std::uint64_t seed = 0;
+};
+
+// Throws std::runtime_error if the result's arrays are inconsistent with its bins (nothing is written
+// then) or on any I/O failure (nothing is left at `path`; an older file there is kept).
+void write_run_file(const std::filesystem::path& path, const scene::CellRunResult& result, const RunMetadata& meta);
+
+struct RunProfile {
+  std::vector<double> centers;  // r (surface) or h (axial) bin centres, d
+  std::vector<double> omega, omega_err, count;
+};
+
+// What figure code needs back from a run file.
+struct RunFileData {
+  std::int64_t format_version = 0;
+  std::string code_revision;
+  std::uint64_t seed = 0;
+  std::string config_json;  // /parameters/config
+  std::string spec_text;    // /parameters/spec
+  std::vector<double> r_edges, h_edges;
+  std::size_t n_r = 0, n_h = 0;
+  std::vector<double> omega, omega_err, count, packing_fraction;  // [h][r] flattened, row = height bin
+  RunProfile surface, axial;
+  double surface_depth = 0.0, axis_radius = 0.0;
+  scene::PackingStats packing;
+  double drive_torque = 0.0, drive_torque_err = 0.0;
+  long samples = 0, blocks = 0;
+};
+
+// Throws std::runtime_error if the file is not a shear3d run file of a supported version.
+RunFileData read_run_file(const std::filesystem::path& path);
+
+}  // namespace dem::io

@@ -1,0 +1,37 @@
+// Reading a cell spec (TOML) into a CellConfig. The only place that knows TOML or spec key names.
+//
+// Every problem is reported as "file:line:col: message" through SpecError (exit code 2): syntax errors,
+// unknown keys (with the nearest known key suggested), wrong types, out-of-range or inconsistent values.
+// Overrides given as "key=value" (e.g. --set geometry.fill_height=0.6R_s) are validated the same way.
+// Lengths may be written relative to R_s as a string "<number>R_s" where the key allows it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "scene/cell_config.hpp"
+
+namespace dem::spec {
+
+class SpecError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+struct ResolvedSpec {
+  scene::CellConfig config;
+  std::string text;     // the resolved spec as TOML (every key, defaults filled in)
+  std::string source;   // file it came from
+};
+
+// Parses `path` and applies `overrides` ("section.key=value", TOML value syntax; bare words are strings).
+ResolvedSpec load_cell_spec(const std::string& path, const std::vector<std::string>& overrides = {});
+// Same, from text (for tests); `name` stands for the file name in messages.
+ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name,
+                             const std::vector<std::string>& overrides = {});
+
+// The documentation of every key: section.key, unit, default, meaning (for `shear3d check --keys`).
+std::string describe_keys();
+
+}  // namespace dem::spec
