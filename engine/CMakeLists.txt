@@ -1,5 +1,5 @@
 # The code revision, regenerated on every build (written only when it changes).
-add_custom_target(shear3d_revision
+add_custom_target(shear3d_revision_file
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp
           -P ${CMAKE_CURRENT_SOURCE_DIR}/core/write_revision.cmake
@@ -40,3 +40,14 @@ target_compile_options(shear3d_io PRIVATE -Wall -Wextra -Wpedantic)
 add_library(shear3d_spec STATIC spec/cell_spec.cpp)
 target_link_libraries(shear3d_spec PUBLIC shear3d_physics PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(shear3d_spec PRIVATE -Wall -Wextra)
+
+# The code revision as a tiny library, so only it recompiles when the revision changes.
+add_library(shear3d_revision STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
+target_include_directories(shear3d_revision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(shear3d_revision shear3d_revision_file)
+
+# The command-line application: build/bin/shear3d.
+add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp)
+target_link_libraries(shear3d PRIVATE shear3d_spec shear3d_io shear3d_revision CLI11::CLI11 fmt::fmt
+                                      nlohmann_json::nlohmann_json)
+target_compile_options(shear3d PRIVATE -Wall -Wextra)

@@ -206,6 +206,8 @@ void apply_key(const KeyDef& k, const toml::node& n, const std::string& file, Ce
     case Kind::length: {
       const auto [x, relative] = read_number(k, n, file);
       if (!std::isfinite(x)) fail(n, file, full + ": must be finite");
+      // A later value (an override) replaces an earlier relative one instead of being resolved over.
+      std::erase_if(applied.relative, [&](const auto& r) { return r.first == &k; });
       if (relative) {
         applied.relative.push_back({&k, {x, &n}});
       } else {
@@ -283,7 +285,8 @@ toml::table override_table(const std::string& text) {
   const auto dot = path.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == path.size())
     throw SpecError(label + ":1:1: the key must be written section.key (e.g. geometry.fill_height)");
-  const std::string doc = "[" + path.substr(0, dot) + "]\n" + path.substr(dot + 1) + " = ";
+  // A dotted key on one line, so positions in the document are positions in the override.
+  const std::string doc = path + "=";
   try {
     return toml::parse(doc + value + "\n", label);
   } catch (const toml::parse_error&) {
@@ -369,7 +372,7 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
   // Lengths given relative to R_s, now that R_s is known.
   for (const auto& [def, val] : applied.relative) {
     const double x = val.first * c.split_radius;
-    if (x < def->lo || (def->lo_open && x == def->lo) || x > def->hi)
+    if (!std::isfinite(x) || x < def->lo || (def->lo_open && x == def->lo) || x > def->hi)
       fail(*val.second, name, std::string(def->section) + "." + def->name + ": must be " + range_text(*def));
     def->real(c) = x;
   }

@@ -1,0 +1,164 @@
+#include "apps/commands.hpp"
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numbers>
+
+#include "apps/progress.hpp"
+#include "core/error.hpp"
+#include "core/revision.hpp"
+#include "core/rng.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_file.hpp"
+#include "io/snapshot_writer.hpp"
+#include "scene/bottom_layer.hpp"
+#include "scene/cell_run.hpp"
+#include "spec/cell_spec.hpp"
+
+namespace dem::app {
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+scene::ProgressFn progress_fn(Progress& progress) {
+  return [&progress](const std::string& stage, long done, long total, const Simulation& sim) {
+    progress.update(stage, done, total, sim.particles().size());
+  };
+}
+
+void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
+  io::AtomicPath out(path);
+  {
+    std::ofstream f(out.temp());
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + out.temp().string());
+  }
+  out.commit();
+}
+
+}  // namespace
+
+int run_command(const RunArgs& a) {
+  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides);
+  const std::filesystem::path dir(a.out_dir);
+  std::filesystem::create_directories(dir);
+  const auto run_path = dir / "run.h5";
+  const auto failure_path = dir / "run.failed.txt";
+  // An earlier result must not pass for this run's if this one fails.
+  std::filesystem::remove(run_path);
+  std::filesystem::remove(failure_path);
+
+  io::RunMetadata meta;
+  meta.code_revision = code_revision();
+  meta.spec_text = spec.text;
+  meta.spec_path = a.spec;
+  meta.command_line = a.command_line;
+  meta.started_utc = utc_now();
+  meta.seed = spec.config.seed;
+
+  Progress progress(a.quiet);
+  std::unique_ptr<io::H5mdSnapshotWriter> snapshots;
+  scene::SnapshotFn snapshot = [&](const Simulation& sim) {
+    if (!snapshots)
+      snapshots = std::make_unique<io::H5mdSnapshotWriter>(dir / "snapshots.h5", sim.particles(), "shear3d", code_revision());
+    snapshots->append(sim.particles(), sim.step(), sim.time());
+  };
+  scene::CellRunResult result;
+  try {
+    result = scene::run_cell(spec.config, progress_fn(progress), snapshot);
+  } catch (const StabilityError& e) {
+    progress.finish();
+    if (snapshots) snapshots->close();  // keep the frames leading up to the failure
+    write_text_atomically(failure_path, std::string(e.what()) + "\n");
+    throw;
+  }
+  progress.finish();
+  if (snapshots) snapshots->close();
+  meta.finished_utc = utc_now();
+  io::write_run_file(run_path, result, meta);
+
+  const auto& pk = result.packing;
+  fmt::print("grains: {} mobile + {} frozen; packing fraction {:.3f}; surface height H_s = {:.2f} d ({:.3f} R_s)\n",
+             pk.mobile, pk.frozen, pk.bulk_fraction, pk.surface_height, pk.surface_height / spec.config.split_radius);
+  fmt::print("effects: {}\n", result.effects);
+  for (const auto& s : result.stages)
+    fmt::print("  {:<13} {:>9} steps {:8.1f} s  {:.3g} particle-steps/s\n", s.name, s.steps, s.wall_s, s.particle_steps_per_s);
+  fmt::print("wrote {}  (wall {:.1f} s)\n", run_path.string(), result.wall_s);
+  if (snapshots) fmt::print("wrote {} and {}\n", snapshots->path().string(), io::H5mdSnapshotWriter::xdmf_path(snapshots->path()).string());
+  return static_cast<int>(ExitCode::ok);
+}
+
+int bench_command(const BenchArgs& a) {
+  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides);
+  Progress progress(a.quiet);
+  Simulation sim = scene::build_cell(spec.config, nullptr, progress_fn(progress));
+  progress.finish();
+  sim.start_drive(spec.config.omega);
+  sim.run(a.warmup);
+  std::vector<double> walls;
+  for (int r = 0; r < a.repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.run(a.steps);
+    walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    fmt::print("repeat {}: {} steps in {:.3f} s: {:.4g} particle-steps/s\n", r + 1, a.steps, walls.back(),
+               static_cast<double>(a.steps) * sim.particles().size() / walls.back());
+  }
+  std::vector<double> sorted = walls;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  nlohmann::json j;
+  j["particles"] = sim.particles().size();
+  j["mobile"] = sim.particles().n_mobile();
+  j["steps"] = a.steps;
+  j["repeats"] = a.repeats;
+  j["wall_s"] = median;
+  j["wall_s_all"] = walls;
+  j["particle_steps_per_s"] = static_cast<double>(a.steps) * sim.particles().size() / median;
+  j["effects"] = sim.forces().describe();
+  j["code_revision"] = code_revision();
+  fmt::print("{}\n", j.dump());
+  return static_cast<int>(ExitCode::ok);
+}
+
+int check_command(const SpecArgs& a) {
+  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides);
+  const scene::CellConfig& c = spec.config;
+  // Grain counts: the bottom exactly (it is cheap to lay), the mobile grains from the fill volume at
+  // a packing fraction of 0.58.
+  ParticleStore bottom;
+  Rng rng(c.seed);
+  scene::add_ring_bottom(bottom, {c.split_radius, c.outer_radius, c.bottom_diameter, -0.5 * c.bottom_diameter}, rng, 0);
+  const double r_in = c.outer_radius - 0.5 * c.diameter;
+  const double mobile = 0.58 * std::numbers::pi * r_in * r_in * c.fill_height /
+                        (std::numbers::pi / 6.0 * std::pow(c.diameter, 3));
+  const auto sp = scene::simulation_params(c);
+  const auto forces = make_force_field(sp.contact, sp.walls, sp.gravity);
+  const double grains = static_cast<double>(bottom.size()) + mobile;
+  const long driven = c.steps(c.transient_time) + c.steps(c.average_time);
+  fmt::print("# resolved spec ({})\n{}\n", spec.source, spec.text);
+  fmt::print("# scene\n");
+  fmt::print("effects: {}{}\n", forces->describe(), c.omega != 0.0 ? ", rotating bottom" : "");
+  fmt::print("bottom: {} frozen grains ({} rotating with the disk r < R_s)\n", bottom.size(),
+             std::count(bottom.family.begin(), bottom.family.end(), Family::frozen_rotating));
+  fmt::print("mobile grains: about {:.0f} (fill height {:.2f} d = {:.3f} R_s at packing fraction 0.58)\n", mobile,
+             c.fill_height, c.fill_height / c.split_radius);
+  fmt::print("steps: settle <= {}, transient {}, average {} (dt = {} tau)\n", c.steps(c.settle_max_time),
+             c.steps(c.transient_time), c.steps(c.average_time), c.dt);
+  fmt::print("driven particle-steps: {:.3g}\n", grains * static_cast<double>(driven));
+  return static_cast<int>(ExitCode::ok);
+}
+
+}  // namespace dem::app

@@ -1,0 +1,26 @@
+// Progress of a run on stderr: on a terminal one line redrawn at most 10 times a second; off a
+// terminal (CI, logs) one plain line every `plain_every_s` seconds and at every stage change.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace dem::app {
+
+class Progress {
+ public:
+  explicit Progress(bool quiet, double plain_every_s = 30.0);
+  // stage, steps done and total in the stage, grains in the scene.
+  void update(const std::string& stage, long done, long total, std::size_t grains);
+  void finish();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool quiet_, tty_;
+  double plain_every_s_;
+  Clock::time_point start_, last_print_, stage_start_;
+  std::string stage_;
+  long stage_first_step_ = 0;
+};
+
+}  // namespace dem::app

@@ -1,0 +1,119 @@
+// The split-bottom drive: grains on the inner disk turn with it, grains on the outer ring do not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "core/rng.hpp"
+#include "scene/bottom_layer.hpp"
+#include "scene/cell_run.hpp"
+#include "support/assert_close.hpp"
+
+namespace dem {
+namespace {
+
+TEST(RotatingBottom, GrainRestingOnTheDiskCoRotatesAtOmega) {
+  // A grain sitting in a hollow of the rotating rings is carried rigidly: its angular velocity about
+  // the axis averages to Omega. 1%: the grain rocks in its hollow (~1e-3 d) while it starts up.
+  scene::CellConfig c;
+  c.split_radius = 4.0;
+  c.outer_radius = 1.3018 * 4.0;
+  ParticleStore p;
+  Rng rng(1);
+  scene::add_ring_bottom(p, {c.split_radius, c.outer_radius, 1.0, -0.5}, rng, 0);
+  // Put the grain into the deepest hollow near (2, 0): the point farthest from every bottom centre
+  // (a Voronoi vertex, so it rests on three grains), at the height where it just touches them.
+  double best = 0.0, hx = 0.0, hy = 0.0;
+  for (double y = -0.6; y <= 0.6; y += 0.005)
+    for (double x = 1.4; x <= 2.6; x += 0.005) {
+      double nearest = 1e9;
+      for (std::size_t i = 0; i < p.size(); ++i) nearest = std::min(nearest, std::hypot(p.x[i].x - x, p.x[i].y - y));
+      if (nearest > best) best = nearest, hx = x, hy = y;
+    }
+  p.add({hx, hy, -0.5 + std::sqrt(1.0 - best * best) + 1e-3}, {}, 1.0, Family::mobile, 100000);
+  // With the paper's weak damping (e ~ 0.97) a grain rattles in its hollow for tens of tau, so it is
+  // first brought to rest under heavy damping, then the paper's law takes over.
+  SimulationParams heavy = scene::simulation_params(c);
+  heavy.contact.gamma_n = 5000.0;
+  Simulation rest(std::move(p), heavy);
+  rest.run(20000);
+  Simulation sim(rest.particles(), scene::simulation_params(c));
+  sim.run(10000);
+  const std::size_t g = sim.particles().size() - 1;
+  const double r_start = std::hypot(sim.particles().x[g].x, sim.particles().x[g].y);
+  sim.start_drive(c.omega);
+  sim.run(20000);  // start-up
+  double sum = 0.0;
+  const int n = 500;
+  for (int k = 0; k < n; ++k) {
+    sim.run(100);
+    const Vec3& x = sim.particles().x[g];
+    const Vec3& v = sim.particles().v[g];
+    sum += (x.x * v.y - x.y * v.x) / (x.x * x.x + x.y * x.y);
+  }
+  const double r_end = std::hypot(sim.particles().x[g].x, sim.particles().x[g].y);
+  test::report("grain on disk: omega / Omega", sum / n / c.omega, 1.0);
+  EXPECT_CLOSE_REL(sum / n, c.omega, 0.01);
+  EXPECT_NEAR(r_end, r_start, 0.05);  // carried, not flung out
+}
+
+TEST(RotatingBottom, ShallowPackTurnsWithTheDiskAndRestsOverTheRing) {
+  // H ~ 0.1 R_s: the shear band is narrow and sits at r = R_s (Fenistein et al., Nature 425, 256
+  // (2003)), so the pack over the disk turns nearly rigidly and the pack over the ring nearly rests.
+  scene::CellConfig c;
+  c.split_radius = 10.0;
+  c.outer_radius = 13.018;
+  c.fill_height = 1.2;
+  c.transient_time = 3.0;
+  c.average_time = 6.0;
+  c.sample_interval = 0.1;
+  c.blocks = 3;
+  c.surface_depth = 5.0;  // the whole pack is the "surface layer"
+  c.bin_dr = 1.0;
+  const scene::CellRunResult r = scene::run_cell(c);
+  const auto& w = r.omega.surface_omega;
+  double inner_min = 1e9, outer_max = -1e9;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    const double rc = 0.5 * (r.omega.r_edges[k] + r.omega.r_edges[k + 1]);
+    if (std::isnan(w[k])) continue;
+    if (rc < 0.6 * c.split_radius) inner_min = std::min(inner_min, w[k] / c.omega);
+    if (rc > 1.1 * c.split_radius) outer_max = std::max(outer_max, w[k] / c.omega);
+  }
+  std::printf("[measured] shallow pack (H = %.2f R_s): min omega/Omega over r < 0.6 R_s = %.3f, max over r > 1.1 R_s = %.3f\n",
+              r.packing.surface_height / c.split_radius, inner_min, outer_max);
+  EXPECT_GT(inner_min, 0.9);
+  EXPECT_LT(outer_max, 0.1);
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+scene::CellConfig tiny_cell(std::uint64_t seed) {
+  scene::CellConfig c;
+  c.split_radius = 4.0;
+  c.outer_radius = 1.3018 * 4.0;
+  c.fill_height = 2.0;
+  c.transient_time = 0.5;
+  c.average_time = 1.0;
+  c.blocks = 2;
+  c.seed = seed;
+  return c;
+}
+
+TEST(Determinism, SameSpecAndSeedGiveBitwiseIdenticalFields) {
+  const auto a = scene::run_cell(tiny_cell(3));
+  const auto b = scene::run_cell(tiny_cell(3));
+  EXPECT_TRUE(same_bits(a.omega.omega, b.omega.omega));
+  EXPECT_TRUE(same_bits(a.omega.omega_err, b.omega.omega_err));
+  EXPECT_TRUE(same_bits(a.omega.packing_fraction, b.omega.packing_fraction));
+  EXPECT_TRUE(same_bits(a.omega.surface_omega, b.omega.surface_omega));
+  EXPECT_TRUE(same_bits(a.omega.axial_omega, b.omega.axial_omega));
+  EXPECT_EQ(a.packing.mobile, b.packing.mobile);
+  // ...and the comparison can tell runs apart: another seed gives another packing and field.
+  const auto c = scene::run_cell(tiny_cell(4));
+  EXPECT_FALSE(same_bits(a.omega.omega, c.omega.omega));
+}
+
+}  // namespace
+}  // namespace dem
