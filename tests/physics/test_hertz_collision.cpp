@@ -18,11 +18,14 @@ struct CollisionRecord {
   double duration = 0.0, max_overlap = 0.0, ke_before = 0.0, ke_after = 0.0, v_rel_after = 0.0;
 };
 
-CollisionRecord collide(double v0, double dt, double gamma_n, double diameter = 1.0) {
+// Grains of diameters d1 and d2 approach head-on at relative speed v0 (centre of mass at rest).
+CollisionRecord collide(double v0, double dt, double gamma_n, double d1 = 1.0, double d2 = 1.0) {
   ParticleStore p;
-  const double gap = 1e-3;
-  p.add({-(diameter + gap) / 2, 0, 0}, {v0 / 2, 0, 0}, diameter, Family::mobile, 0);
-  p.add({(diameter + gap) / 2, 0, 0}, {-v0 / 2, 0, 0}, diameter, Family::mobile, 1);
+  const double gap = 1e-3, m1 = grain_mass(d1), m2 = grain_mass(d2);
+  const double reach = 0.5 * (d1 + d2);
+  p.add({-(reach + gap) / 2, 0, 0}, {v0 * m2 / (m1 + m2), 0, 0}, d1, Family::mobile, 0);
+  p.add({(reach + gap) / 2, 0, 0}, {-v0 * m1 / (m1 + m2), 0, 0}, d2, Family::mobile, 1);
+  const double diameter = reach;
   SimulationParams sp = test::free_space(dt);
   sp.contact = test::frictionless(gamma_n);
   Simulation sim(std::move(p), sp);
@@ -65,6 +68,21 @@ TEST(HertzCollision, MaxOverlapAndDurationMatchClosedForm) {
     EXPECT_CLOSE_REL(r.max_overlap, delta_max, 0.01);  // issue's tolerance: 1%
     EXPECT_CLOSE_REL(r.duration, t_c, 0.01);
   }
+}
+
+TEST(HertzCollision, UnequalGrainsUseTheMeanDiameterAndReducedMass) {
+  // d = 0.8 and 1.2: the law's d is the mean diameter (1.0) and m_eff = m1 m2 / (m1 + m2), m = d^3.
+  const double d1 = 0.8, d2 = 1.2, v0 = 1.0;
+  const double m1 = grain_mass(d1), m2 = grain_mass(d2), m_eff = m1 * m2 / (m1 + m2);
+  const double k_n = contact::ContactParams{}.k_n, d = 0.5 * (d1 + d2);
+  const double delta_max = std::pow(5.0 * m_eff * v0 * v0 * std::sqrt(d) / (4.0 * k_n), 0.4);
+  const double t_c = 2.0 * delta_max / v0 * hertz_integral();
+  const CollisionRecord r = collide(v0, t_c / 1000.0, 0.0, d1, d2);
+  test::report("polydisperse pair: max overlap", r.max_overlap, delta_max);
+  test::report("polydisperse pair: contact time", r.duration, t_c);
+  EXPECT_CLOSE_REL(r.max_overlap, delta_max, 0.01);
+  EXPECT_CLOSE_REL(r.duration, t_c, 0.01);
+  EXPECT_CLOSE_REL(r.ke_after, r.ke_before, 1e-6);
 }
 
 TEST(HertzCollision, EnergyConservedWithoutDamping) {

@@ -7,6 +7,7 @@
 #include "core/rng.hpp"
 #include "scene/bottom_layer.hpp"
 #include "scene/cell_run.hpp"
+#include "scene/packing.hpp"
 #include "support/assert_close.hpp"
 
 namespace dem {
@@ -113,6 +114,28 @@ TEST(Determinism, SameSpecAndSeedGiveBitwiseIdenticalFields) {
   // ...and the comparison can tell runs apart: another seed gives another packing and field.
   const auto c = scene::run_cell(tiny_cell(4));
   EXPECT_FALSE(same_bits(a.omega.omega, c.omega.omega));
+}
+
+TEST(Polydispersity, PolydisperseCellRunsAndSizesSpanTheRange) {
+  // Diameters uniform in [0.8, 1.2] d: the cell fills, settles and is driven like a monodisperse one.
+  scene::CellConfig c = tiny_cell(8);
+  c.polydispersity = 0.2;
+  scene::SettleReport settle;
+  Simulation sim = scene::build_cell(c, &settle);
+  const auto& p = sim.particles();
+  double d_min = 1e9, d_max = 0.0;
+  for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
+    d_min = std::min(d_min, 2 * p.radius[i]);
+    d_max = std::max(d_max, 2 * p.radius[i]);
+  }
+  EXPECT_GE(d_min, 0.8);
+  EXPECT_LE(d_max, 1.2);
+  EXPECT_GT(d_max - d_min, 0.3);
+  sim.start_drive(c.omega);
+  ASSERT_NO_THROW(sim.run(5000));
+  const auto stats = scene::packing_stats(sim.particles(), c.outer_radius, 0.0);
+  EXPECT_GT(stats.bulk_fraction, 0.4);
+  EXPECT_LT(stats.bulk_fraction, 0.74);
 }
 
 }  // namespace

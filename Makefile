@@ -1,0 +1,2 @@
+# The targets live in Makefile.repro: make reproduce | make test | make bench | make build
+include Makefile.repro
