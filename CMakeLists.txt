@@ -21,6 +21,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(bench)
 if(SHEAR3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

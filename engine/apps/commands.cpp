@@ -35,7 +35,8 @@ std::string utc_now() {
 
 scene::ProgressFn progress_fn(Progress& progress) {
   return [&progress](const std::string& stage, long done, long total, const Simulation& sim) {
-    progress.update(stage, done, total, sim.particles().size());
+    const std::string note = stage == "settle" ? fmt::format("KE/grain {:.2e} m g d", sim.kinetic_energy_per_mobile()) : "";
+    progress.update(stage, done, total, sim.particles().size(), note);
   };
 }
 

@@ -11,7 +11,7 @@ Progress::Progress(bool quiet, double plain_every_s)
     : quiet_(quiet), tty_(isatty(fileno(stderr)) != 0), plain_every_s_(plain_every_s), start_(Clock::now()),
       last_print_(start_), stage_start_(start_) {}
 
-void Progress::update(const std::string& stage, long done, long total, std::size_t grains) {
+void Progress::update(const std::string& stage, long done, long total, std::size_t grains, const std::string& note) {
   if (quiet_) return;
   const auto now = Clock::now();
   const bool new_stage = stage != stage_;
@@ -30,7 +30,8 @@ void Progress::update(const std::string& stage, long done, long total, std::size
   const double steps_per_s = stage_s > 0 ? (done - stage_first_step_) / stage_s : 0.0;
   const double eta = steps_per_s > 0 ? (total - done) / steps_per_s : 0.0;
   const std::string line = fmt::format("{:<10} {:5.1f}%  {}/{} steps  {:.3g} particle-steps/s  elapsed {:.0f} s  stage ETA {:.0f} s",
-                                       stage, 100.0 * frac, done, total, rate, elapsed, eta);
+                                       stage, 100.0 * frac, done, total, rate, elapsed, eta) +
+                           (note.empty() ? "" : "  " + note);
   if (tty_) std::fprintf(stderr, "\r\033[2K%s", line.c_str());
   else std::fprintf(stderr, "%s\n", line.c_str());
 }

@@ -10,8 +10,8 @@ namespace dem::app {
 class Progress {
  public:
   explicit Progress(bool quiet, double plain_every_s = 30.0);
-  // stage, steps done and total in the stage, grains in the scene.
-  void update(const std::string& stage, long done, long total, std::size_t grains);
+  // stage, steps done and total in the stage, grains in the scene, an optional note (e.g. "KE 3e-4").
+  void update(const std::string& stage, long done, long total, std::size_t grains, const std::string& note = "");
   void finish();
 
  private:

@@ -31,7 +31,10 @@ struct CellConfig {
   int sort_every_rebuilds = 20;
   GuardParams guard;
   // protocol
-  double settle_ke_threshold = 1.0e-5;      // m g d per grain
+  // m g d per grain. Not lower: with the sqrt(delta)-scaled damping the restitution tends to 1 at low
+  // impact speed, so rattlers keep the mean kinetic energy near 1e-5 for hundreds of tau in a tall
+  // pack; 1e-4 (rms speed 0.014 d/tau) is still 20-100x below the driven flow's kinetic energy.
+  double settle_ke_threshold = 1.0e-4;
   double settle_max_time = 200.0;           // tau
   double settle_check_interval = 0.5;       // tau
   double transient_time = 20.0;             // tau of driven flow discarded before averaging

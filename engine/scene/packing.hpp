@@ -7,7 +7,7 @@
 namespace dem::scene {
 
 struct SettleParams {
-  double ke_threshold = 1.0e-5;  // kinetic energy per mobile grain at which the pack counts as settled, m g d
+  double ke_threshold = 1.0e-4;  // kinetic energy per mobile grain at which the pack counts as settled, m g d
   double min_time = 2.0;         // tau; never stop before (grains are still falling at first)
   double max_time = 200.0;       // tau; not settled by then is an error
   double check_interval = 0.5;   // tau between kinetic-energy checks

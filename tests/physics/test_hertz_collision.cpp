@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "support/assert_close.hpp"
@@ -19,7 +20,8 @@ struct CollisionRecord {
 };
 
 // Grains of diameters d1 and d2 approach head-on at relative speed v0 (centre of mass at rest).
-CollisionRecord collide(double v0, double dt, double gamma_n, double d1 = 1.0, double d2 = 1.0) {
+CollisionRecord collide(double v0, double dt, double gamma_n, double d1 = 1.0, double d2 = 1.0,
+                        const std::string& law = "hertz") {
   ParticleStore p;
   const double gap = 1e-3, m1 = grain_mass(d1), m2 = grain_mass(d2);
   const double reach = 0.5 * (d1 + d2);
@@ -28,6 +30,7 @@ CollisionRecord collide(double v0, double dt, double gamma_n, double d1 = 1.0, d
   const double diameter = reach;
   SimulationParams sp = test::free_space(dt);
   sp.contact = test::frictionless(gamma_n);
+  sp.contact.normal_law = law;
   Simulation sim(std::move(p), sp);
   auto ke = [&] {
     const auto& q = sim.particles();
@@ -83,6 +86,19 @@ TEST(HertzCollision, UnequalGrainsUseTheMeanDiameterAndReducedMass) {
   EXPECT_CLOSE_REL(r.max_overlap, delta_max, 0.01);
   EXPECT_CLOSE_REL(r.duration, t_c, 0.01);
   EXPECT_CLOSE_REL(r.ke_after, r.ke_before, 1e-6);
+}
+
+TEST(HookeCollision, HalfPeriodOfTheLinearSpring) {
+  // The Hookean variant, F = k_n delta: a contact is half a period of a harmonic oscillator,
+  // t_c = pi sqrt(m_eff / k_n), whatever the speed, and delta_max = v0 sqrt(m_eff / k_n).
+  const double k_n = contact::ContactParams{}.k_n, m_eff = 0.5;
+  const double t_c = std::numbers::pi * std::sqrt(m_eff / k_n);
+  for (double v0 : {0.1, 1.0}) {
+    const CollisionRecord r = collide(v0, t_c / 1000.0, 0.0, 1.0, 1.0, "hooke");
+    test::report(("hooke contact time, v0=" + std::to_string(v0)).c_str(), r.duration, t_c);
+    EXPECT_CLOSE_REL(r.duration, t_c, 0.01);
+    EXPECT_CLOSE_REL(r.max_overlap, v0 * std::sqrt(m_eff / k_n), 0.01);
+  }
 }
 
 TEST(HertzCollision, EnergyConservedWithoutDamping) {

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The CLI's contract: exit codes, error locations, and no complete-looking output after a failure.
+# Usage: test_cli.sh path/to/shear3d path/to/experiments/cell.toml
+set -u
+bin=$1 spec=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0 passes=0
+expect() {  # expect NAME CODE COMMAND...
+  local name=$1 want=$2; shift 2
+  "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
+  if [ "$got" -eq "$want" ]; then passes=$((passes + 1)); else
+    echo "FAIL $name: exit $got, expected $want"; cat "$tmp/err"; fails=$((fails + 1)); fi
+}
+contains() {  # contains NAME FILE TEXT
+  if grep -qF -- "$3" "$2"; then passes=$((passes + 1)); else
+    echo "FAIL $1: '$3' not in $2:"; cat "$2"; fails=$((fails + 1)); fi
+}
+
+expect help 0 "$bin" --help
+expect check 0 "$bin" check "$spec"
+contains check_effects "$tmp/out" "effects: gravity, hertz normal, viscous normal damping"
+expect keys 0 "$bin" keys
+contains keys_kn "$tmp/out" "contact.k_n"
+
+printf '[contact]\nk_n = -5.0\n' >"$tmp/bad.toml"
+expect bad_value 2 "$bin" check "$tmp/bad.toml"
+contains bad_value_location "$tmp/err" "bad.toml:2:7: contact.k_n: must be > 0"
+printf '[contact]\nk_m = 1.0\n' >"$tmp/typo.toml"
+expect unknown_key 2 "$bin" check "$tmp/typo.toml"
+contains unknown_key_hint "$tmp/err" "did you mean 'k_n'"
+expect bad_override 2 "$bin" check "$spec" --set integration.dt=0.05
+contains bad_override_reason "$tmp/err" "integration.dt"
+expect missing_spec 2 "$bin" run "$tmp/nope.toml" --out "$tmp/o"
+expect no_subcommand 2 "$bin"
+
+# A run that trips the stability guard: exit 3, a diagnosis, and no run.h5 (not even a stale one).
+mkdir -p "$tmp/unstable" && echo stale >"$tmp/unstable/run.h5"
+expect unstable 3 "$bin" run "$spec" --out "$tmp/unstable" --quiet --set geometry.split_radius=4 \
+  --set geometry.fill_height=1.5 --set guard.max_speed=0.05
+contains unstable_diagnosis "$tmp/err" "run became unstable at step"
+contains unstable_hint "$tmp/err" "try dt <="
+[ -f "$tmp/unstable/run.h5" ] && { echo "FAIL unstable: run.h5 exists"; fails=$((fails + 1)); } || passes=$((passes + 1))
+[ -f "$tmp/unstable/run.failed.txt" ] && passes=$((passes + 1)) || { echo "FAIL unstable: no run.failed.txt"; fails=$((fails + 1)); }
+
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]
