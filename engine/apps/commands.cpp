@@ -128,7 +128,7 @@ int bench_command(const BenchArgs& a) {
   j["wall_s"] = median;
   j["wall_s_all"] = walls;
   j["particle_steps_per_s"] = static_cast<double>(a.steps) * sim.particles().size() / median;
-  j["effects"] = sim.forces().describe();
+  j["effects"] = sim.forces().describe() + (spec.config.omega != 0.0 ? ", rotating bottom" : "");
   j["code_revision"] = code_revision();
   fmt::print("{}\n", j.dump());
   return static_cast<int>(ExitCode::ok);
