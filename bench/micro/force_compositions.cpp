@@ -40,6 +40,9 @@ void compose(benchmark::State& state, contact::ContactParams contact, bool walls
   nl.build(p);
   if (nl.with_history()) p.enable_wall_history(walls::WallSet::slots);
   ContactStats stats;
+  // Positions are frozen, so tangential histories grow each call until every contact sits on the
+  // Coulomb cap: reach that steady state first, or early iterations would time a different branch mix.
+  for (int k = 0; k < 3000; ++k) sim.forces().compute(p, nl, sp.dt, stats);
   for (auto _ : state) {
     stats.reset();
     sim.forces().compute(p, nl, sp.dt, stats);
