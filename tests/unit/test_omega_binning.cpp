@@ -63,8 +63,9 @@ TEST(OmegaBinning, RecoversRigidRotationExactlyIncludingGrainOnAxis) {
       EXPECT_NEAR(res.omega_err[b], 0.0, 1e-15);
     }
     EXPECT_GT(filled, 20);
-    for (double w : res.axial_omega)
+    for (double w : res.axial_omega) {
       if (!std::isnan(w)) EXPECT_CLOSE_REL(w, omega, 1e-13);
+    }
     EXPECT_CLOSE_REL(res.axial_omega[0], omega, 1e-13);  // the bin with the on-axis grain is defined
   }
 }
