@@ -7,8 +7,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# -O2 without -ffast-math: results must be bitwise reproducible and NaN checks must work.
+# -O2 without -ffast-math: results must be bitwise reproducible and NaN checks must work;
+# no fused multiply-adds either (clang and GNU modes would contract and change the bits).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+add_compile_options(-ffp-contract=off)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 

@@ -61,6 +61,8 @@ int run_command(const RunArgs& a) {
   // An earlier result must not pass for this run's if this one fails.
   std::filesystem::remove(run_path);
   std::filesystem::remove(failure_path);
+  std::filesystem::remove(dir / "snapshots.h5");
+  std::filesystem::remove(io::H5mdSnapshotWriter::xdmf_path(dir / "snapshots.h5"));
 
   io::RunMetadata meta;
   meta.code_revision = code_revision();

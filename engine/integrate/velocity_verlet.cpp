@@ -21,10 +21,15 @@ SpeedReport kick(ParticleStore& p, double dt) {
     p.v[i] += (half * p.inv_mass[i]) * p.f[i];
     p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
     const double v2 = norm2(p.v[i]);
-    if (!(v2 <= r.max_v2)) {  // also true for NaN, which must not be lost
-      r.max_v2 = std::isfinite(v2) ? v2 : std::numeric_limits<double>::infinity();
+    const double w2 = norm2(p.w[i]);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    if (!(v2 <= r.max_v2) || !(w2 < inf)) {  // true for NaN too, which must not be lost
       r.index = i;
-      if (!std::isfinite(v2)) break;
+      if (!std::isfinite(v2) || !std::isfinite(w2)) {
+        r.max_v2 = inf;
+        break;
+      }
+      r.max_v2 = v2;
     }
   }
   return r;

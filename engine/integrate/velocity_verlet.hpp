@@ -13,8 +13,8 @@ namespace dem::integrate {
 
 void kick_drift(ParticleStore& p, double dt);
 
-// Returns the largest squared speed among mobile grains and its index; a NaN or Inf speed is
-// returned as +Inf so that any finite limit rejects it.
+// Returns the largest squared speed among mobile grains and its index; a NaN or Inf speed or spin
+// is returned as +Inf so that any finite limit rejects it.
 struct SpeedReport {
   double max_v2 = 0.0;
   std::size_t index = 0;

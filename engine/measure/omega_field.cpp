@@ -29,28 +29,31 @@ void OmegaField::observe(const Simulation& sim) {
   for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
     const Vec3& x = p.x[i];
     const Vec3& v = p.v[i];
+    const double m = p.mass[i];
     const double r2 = x.x * x.x + x.y * x.y;
-    const double lz = x.x * v.y - x.y * v.x;  // (r x v)_z per unit mass
     const double r = std::sqrt(r2);
+    const double lz = m * (x.x * v.y - x.y * v.x);  // (r x m v)_z
+    const double mr2 = m * r2;
     const double h = x.z - grid_.z_bottom;
     const int ir = static_cast<int>(r / grid_.dr);
     const int ih = static_cast<int>(std::floor(h / grid_.dh));
     if (ir < nr_ && ih >= 0 && ih < nh_) {
       const auto b = static_cast<std::size_t>(ih) * static_cast<std::size_t>(nr_) + static_cast<std::size_t>(ir);
-      field_.add(b, lz, r2);
+      field_.add(b, lz, mr2);
       volume_[b] += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
       field_count_[b] += 1.0;
     }
     if (h > h_surface_layer && ir < nr_) {
-      surface_.add(static_cast<std::size_t>(ir), lz, r2);
+      surface_.add(static_cast<std::size_t>(ir), lz, mr2);
       surface_count_[static_cast<std::size_t>(ir)] += 1.0;
     }
     if (r < grid_.axis_radius && ih >= 0 && ih < nh_) {
-      axial_.add(static_cast<std::size_t>(ih), lz, r2);
+      axial_.add(static_cast<std::size_t>(ih), lz, mr2);
       axial_count_[static_cast<std::size_t>(ih)] += 1.0;
     }
   }
-  // Torque of the grains on the rotating disk about the axis: the load the drive must supply.
+  // Torque the grains exert on the rotating disk about +z (negative while it resists the drive; the
+  // motor supplies its opposite).
   double tz = 0.0;
   for (std::size_t i = 0; i < p.n_frozen; ++i)
     if (p.family[i] == Family::frozen_rotating) tz += p.x[i].x * p.f[i].y - p.x[i].y * p.f[i].x + p.t[i].z;
@@ -64,7 +67,8 @@ OmegaResult OmegaField::result() const {
   OmegaResult out;
   out.samples = samples_;
   out.blocks = static_cast<long>(field_.blocks());
-  for (int k = 0; k <= nr_; ++k) out.r_edges.push_back(k * grid_.dr);
+  // The last radial bin ends at the wall (r_max), not at a whole number of dr.
+  for (int k = 0; k <= nr_; ++k) out.r_edges.push_back(std::min(k * grid_.dr, grid_.r_max));
   for (int k = 0; k <= nh_; ++k) out.h_edges.push_back(k * grid_.dh);
   const auto f = field_.result();
   out.omega = f.mean;
@@ -75,7 +79,7 @@ OmegaResult OmegaField::result() const {
   for (int ih = 0; ih < nh_; ++ih)
     for (int ir = 0; ir < nr_; ++ir) {
       const auto b = static_cast<std::size_t>(ih * nr_ + ir);
-      const double r0 = ir * grid_.dr, r1 = (ir + 1) * grid_.dr;
+      const double r0 = out.r_edges[static_cast<std::size_t>(ir)], r1 = out.r_edges[static_cast<std::size_t>(ir) + 1];
       const double bin_volume = std::numbers::pi * (r1 * r1 - r0 * r0) * grid_.dh;
       out.count[b] = field_count_[b] * per_sample;
       out.packing_fraction[b] = volume_[b] * per_sample / bin_volume;

@@ -1,7 +1,7 @@
 // Time- and azimuth-averaged angular velocity of the mobile grains on an (r, h) grid.
 //
-// Per bin, omega = sum (r x v)_z / sum r_perp^2 over the grains (and samples) in it: the angular
-// velocity of the rigid rotation that best fits the bin's momenta. It is well defined on the axis,
+// Per bin, omega = sum m (r x v)_z / sum m r_perp^2 over the grains (and samples) in it: the angular
+// velocity of the rigid rotation with the bin's angular momentum (the least-squares fit to its momenta). It is well defined on the axis,
 // where <v_theta / r> is not. Alongside: the surface-layer profile omega(r) (grains with
 // h > H_s - surface_depth), the axial profile omega(h) (grains with r < axis_radius), the packing
 // fraction per bin (centre-counted), and the torque the grains exert on the rotating disk.
@@ -33,7 +33,8 @@ struct OmegaResult {
   std::vector<double> packing_fraction;          // [h][r]
   std::vector<double> surface_omega, surface_err, surface_count;  // per r bin
   std::vector<double> axial_omega, axial_err, axial_count;        // per h bin
-  double drive_torque = 0.0, drive_torque_err = 0.0;              // on the disk, m g d
+  // Torque the grains exert on the rotating disk about +z, m g d: negative while it resists the drive.
+  double drive_torque = 0.0, drive_torque_err = 0.0;
   long samples = 0;
   long blocks = 0;
 };

@@ -25,8 +25,10 @@ void ParticleStore::add(const Vec3& position, const Vec3& velocity, double diame
   x_ref.push_back(position);
   radius.push_back(0.5 * diameter);
   mass.push_back(m);
-  inv_mass.push_back(1.0 / m);
-  inv_inertia.push_back(1.0 / grain_inertia(m, diameter));
+  // A frozen grain moves on a prescribed path, as a wall does: contacts see it as infinitely heavy,
+  // so m_eff = m_mobile (LAMMPS's convention for frozen grains; the paper's model).
+  inv_mass.push_back(is_frozen(fam) ? 0.0 : 1.0 / m);
+  inv_inertia.push_back(is_frozen(fam) ? 0.0 : 1.0 / grain_inertia(m, diameter));
   id.push_back(grain_id);
   family.push_back(fam);
   for (auto& col : wall_shear) col.push_back({});

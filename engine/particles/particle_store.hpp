@@ -22,7 +22,7 @@ struct ParticleStore {
   std::vector<Vec3> x, v, w;       // position, velocity, angular velocity
   std::vector<Vec3> f, t;          // force, torque (accumulated each step)
   std::vector<Vec3> x_ref;         // frozen_rotating: position at drive angle 0; unused otherwise
-  std::vector<double> radius, inv_mass, inv_inertia, mass;
+  std::vector<double> radius, inv_mass, inv_inertia, mass;  // inv_mass = inv_inertia = 0 for frozen grains
   std::vector<std::uint32_t> id;
   std::vector<Family> family;
   // Tangential history of grain-wall contacts, one column per wall slot (see walls/wall_set.hpp);

@@ -13,12 +13,21 @@ struct ContactStats {
 
   void reset() { *this = ContactStats{}; }
   void note(double ratio, std::uint32_t i, std::uint32_t j, int wall_slot) {
-    if (ratio > max_overlap_ratio) {
+    if (!(ratio <= max_overlap_ratio)) {  // NaN counts as the worst overlap, so the guard sees it
       max_overlap_ratio = ratio;
       a = i;
       b = j;
       wall = wall_slot;
     }
+  }
+  void merge(const ContactStats& o) {
+    if (!(o.max_overlap_ratio <= max_overlap_ratio)) {
+      max_overlap_ratio = o.max_overlap_ratio;
+      a = o.a;
+      b = o.b;
+      wall = o.wall;
+    }
+    contacts += o.contacts;
   }
 };
 

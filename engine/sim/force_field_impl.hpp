@@ -43,6 +43,7 @@ class ForceFieldImpl final : public ForceField {
     const auto& first = nl.first();
     const auto& second = nl.second();
     Vec3 no_history{};
+    ContactStats local;  // kept in registers: stats may alias nothing in the loop
     const std::size_t n_pairs = nl.size();
     for (std::size_t k = 0; k < n_pairs; ++k) {
       const std::uint32_t a = first[k], b = second[k];
@@ -50,7 +51,10 @@ class ForceFieldImpl final : public ForceField {
       const double r2 = norm2(dx);
       const double reach = p.radius[a] + p.radius[b];
       if (r2 >= reach * reach) {
-        if constexpr (Law::has_history) nl.shear()[k] = Vec3{};  // separated: the contact is over
+        if constexpr (Law::has_history) {  // separated: the contact is over
+          Vec3& s = nl.shear()[k];
+          if (s.x != 0.0 || s.y != 0.0 || s.z != 0.0) s = Vec3{};
+        }
         continue;
       }
       const double r = std::sqrt(r2);
@@ -58,7 +62,7 @@ class ForceFieldImpl final : public ForceField {
       kin.n = dx * (1.0 / r);
       kin.overlap = reach - r;
       kin.diameter = reach;  // mean diameter (d_i + d_j) / 2
-      kin.m_eff = 1.0 / (p.inv_mass[a] + p.inv_mass[b]);
+      kin.m_eff = 1.0 / (p.inv_mass[a] + p.inv_mass[b]);  // = m_mobile against a frozen grain
       const Vec3 v_rel = p.v[a] - p.v[b];
       kin.v_n = dot(v_rel, kin.n);
       // Lever arms to the contact point, taken on the plane where the two spheres intersect:
@@ -85,9 +89,10 @@ class ForceFieldImpl final : public ForceField {
         p.t[a] -= arm_a * nxf;
         p.t[b] -= arm_b * nxf;
       }
-      stats.note(kin.overlap / kin.diameter, a, b, -1);
-      ++stats.contacts;
+      local.note(kin.overlap / kin.diameter, a, b, -1);
+      ++local.contacts;
     }
+    stats.merge(local);
   }
 
   template <class Wall>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 #include "integrate/velocity_verlet.hpp"
 
@@ -13,13 +14,26 @@ Simulation::Simulation(ParticleStore particles, SimulationParams params)
       forces_(make_force_field(params.contact, params.walls, params.gravity)),
       neighbors_(params.skin, forces_->has_history()),
       guard_(params.guard, params.contact, params.walls) {
+  hold_rotating_grains();
   prepare();
 }
 
 void Simulation::reset_particles(ParticleStore particles) {
+  // Grain-grain histories of the grains that remain are kept (matched by id), like the wall histories
+  // that travel in the store: trimming a pack must not relax its friction springs.
+  const auto history = neighbors_.harvest_history(p_);
   p_ = std::move(particles);
+  hold_rotating_grains();
   neighbors_ = NeighborList(params_.skin, forces_->has_history());
-  prepare();
+  prepare(&history);
+}
+
+void Simulation::hold_rotating_grains() {
+  // A store handed over mid-drive (or from a file) carries positions, not the drive angle: take the
+  // current positions as the reference so the disk does not jump back to where its drive started.
+  for (std::size_t i = 0; i < p_.n_frozen; ++i)
+    if (p_.family[i] == Family::frozen_rotating) p_.x_ref[i] = p_.x[i];
+  if (drive_.running()) drive_.start_step = step_;
 }
 
 void Simulation::refresh() {
@@ -29,6 +43,15 @@ void Simulation::refresh() {
 }
 
 void Simulation::reorder(const std::vector<std::uint32_t>& order) {
+  // It must be a permutation that keeps the frozen grains in front.
+  std::vector<bool> seen(p_.size(), false);
+  if (order.size() != p_.size()) throw std::invalid_argument("reorder: order has the wrong size");
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (order[k] >= p_.size() || seen[order[k]]) throw std::invalid_argument("reorder: order is not a permutation");
+    seen[order[k]] = true;
+    if ((k < p_.n_frozen) != (order[k] < p_.n_frozen))
+      throw std::invalid_argument("reorder: frozen grains must stay in front");
+  }
   const auto history = neighbors_.harvest_history(p_);
   p_.permute(order);
   relist();
@@ -40,20 +63,21 @@ void Simulation::clear_contact_history() {
 }
 
 void Simulation::relist() {
+  guard_.check_containment(p_, step_, params_.dt);  // before any grid sees a non-finite position
   sort_by_cell();
   neighbors_.build(p_);
-  guard_.check_containment(p_, step_, params_.dt);
 }
 
-void Simulation::prepare() {
+void Simulation::prepare(const std::vector<HistoryEntry>* history) {
   if (forces_->has_history() && !params_.walls.empty() && p_.wall_shear.empty())
     p_.enable_wall_history(walls::WallSet::slots);
   drive_.apply(p_, step_, params_.dt);
+  guard_.check_containment(p_, step_, params_.dt);  // before any grid sees a non-finite position
   sort_by_cell();
   neighbors_.build(p_);
+  if (history) neighbors_.restore_history(p_, *history);
   contacts_.reset();
   forces_->compute(p_, neighbors_, 0.0, contacts_);  // dt = 0: prime forces without advancing history
-  guard_.check_containment(p_, step_, params_.dt);
   guard_.check_step(p_, step_, params_.dt, {}, contacts_);
 }
 

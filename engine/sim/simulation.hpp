@@ -40,7 +40,8 @@ class Simulation {
   void start_drive(double omega);
   void stop_drive();
 
-  // Replaces the grain set (e.g. after trimming); forces and lists are recomputed.
+  // Replaces the grain set (e.g. after trimming); forces and lists are recomputed, contact histories
+  // of the grains that remain are kept.
   void reset_particles(ParticleStore particles);
 
   const ParticleStore& particles() const { return p_; }
@@ -67,7 +68,8 @@ class Simulation {
   double kinetic_energy_per_mobile() const;  // translational + rotational, m g d
 
  private:
-  void prepare();             // sort, list, prime forces: for a new grain set
+  void prepare(const std::vector<HistoryEntry>* history = nullptr);  // new grain set: list, prime forces
+  void hold_rotating_grains();
   void relist();              // sort, list, keep histories and forces
   void rebuild();
   void sort_by_cell();

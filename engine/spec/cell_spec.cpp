@@ -305,15 +305,18 @@ void check_consistency(const CellConfig& c, const std::string& file) {
     bad("geometry.outer_radius (" + std::to_string(c.outer_radius) + " d) must exceed geometry.split_radius + one bottom grain (" +
         std::to_string(c.split_radius + c.bottom_diameter) + " d)");
   if (c.fill_height < 0.5 * c.diameter) bad("geometry.fill_height must be at least half a grain diameter");
-  // Stability: resolve a Hertz contact at an impact of sqrt(g d) (and 3x that while settling) with at
-  // least ~15 steps.
-  const double tc = StabilityGuard::contact_time(c.contact, 3.0, 0.5 * c.diameter * c.diameter * c.diameter, c.diameter);
+  // Stability: resolve a Hertz contact between the smallest grains at an impact of 3 sqrt(g d)
+  // (settling grains reach that) with at least ~15 steps.
+  const double d_min = c.diameter * (1.0 - c.polydispersity);
+  const double tc = StabilityGuard::contact_time(c.contact, 3.0, 0.5 * d_min * d_min * d_min, d_min);
   if (c.dt > tc / 15.0) {
     std::ostringstream os;
     os << "integration.dt = " << c.dt << " tau is too large for k_n = " << c.contact.k_n << ": a contact at 3 d/tau lasts "
        << tc << " tau and needs >= 15 steps, so dt <= " << tc / 15.0;
     bad(os.str());
   }
+  if (c.contact.k_t == 0.0 && (c.contact.mu > 0.0 || c.contact.mu_wall > 0.0))
+    bad("contact.k_t = 0 cannot carry friction: set contact.mu = contact.mu_wall = 0 for frictionless grains, or k_t > 0");
   if (c.sample_interval < c.dt) bad("protocol.sample_interval must be at least integration.dt");
   if (c.average_time < c.blocks * c.sample_interval)
     bad("protocol.average_time must hold at least protocol.blocks samples (blocks * sample_interval)");

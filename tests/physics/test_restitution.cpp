@@ -49,8 +49,22 @@ double engine_pair_restitution(double v0, double dt) {
   Simulation sim(std::move(p), sp);
   sim.run(static_cast<long>(0.2 / dt));  // contact lasts ~0.02 tau
   const auto& q = sim.particles();
-  EXPECT_GT(norm(q.x[1] - q.x[0]), 1.0);  // separated
-  return (q.v[1].x - q.v[0].x) / v0;
+  const std::size_t i0 = q.id[0] == 0 ? 0 : 1, i1 = 1 - i0;  // find the grains by id, not index
+  EXPECT_GT(norm(q.x[i1] - q.x[i0]), 1.0);  // separated
+  return (q.v[i1].x - q.v[i0].x) / v0;
+}
+
+// A grain thrown at a frozen bottom grain: frozen grains are infinitely heavy, so m_eff = m as for a
+// wall, while d in sqrt(delta/d) is the pair's mean diameter.
+double engine_frozen_restitution(double v0, double dt) {
+  ParticleStore p;
+  p.add({0.5005, 0, 0}, {}, 1.0, Family::frozen_static, 0);
+  p.add({-0.5005, 0, 0}, {v0, 0, 0}, 1.0, Family::mobile, 1);
+  SimulationParams sp = test::free_space(dt);
+  sp.contact = test::frictionless(50.0);
+  Simulation sim(std::move(p), sp);
+  sim.run(static_cast<long>(0.2 / dt));
+  return -sim.particles().v[1].x / v0;
 }
 
 // A grain thrown radially at the cylinder wall (the wall law: m_eff = m_i, d = d_i).
@@ -74,6 +88,18 @@ TEST(Restitution, GrainPairMatchesIndependentOdeIntegration) {
     test::report(("pair restitution, v0=" + std::to_string(v0)).c_str(), measured, expected);
     EXPECT_CLOSE_REL(measured, expected, 0.005);
     EXPECT_LT(measured, 1.0);
+  }
+}
+
+TEST(Restitution, GrainOnFrozenGrainUsesTheMobileMass) {
+  const contact::ContactParams c;
+  for (double v0 : {0.1, 1.0}) {
+    const double expected = reference_restitution(v0, 1.0, 1.0, c.k_n, 50.0);
+    const double measured = engine_frozen_restitution(v0, 1e-4);
+    test::report(("frozen-grain restitution, v0=" + std::to_string(v0)).c_str(), measured, expected);
+    EXPECT_CLOSE_REL(measured, expected, 0.005);
+    // ...and not the pair value (m_eff = m/2), which differs by far more than the tolerance.
+    EXPECT_GT(std::fabs(measured - reference_restitution(v0, 0.5, 1.0, c.k_n, 50.0)), 0.005);
   }
 }
 

@@ -61,29 +61,43 @@ TEST(RotatingBottom, GrainRestingOnTheDiskCoRotatesAtOmega) {
 TEST(RotatingBottom, ShallowPackTurnsWithTheDiskAndRestsOverTheRing) {
   // H ~ 0.1 R_s: the shear band is narrow and sits at r = R_s (Fenistein et al., Nature 425, 256
   // (2003)), so the pack over the disk turns nearly rigidly and the pack over the ring nearly rests.
+  // Measured on the whole pack: one radial bin spanning r < 0.6 R_s (per-bin values within 1 d of the
+  // axis rest on ~3 grains and scatter by ~10%), and 1 d bins over the ring.
   scene::CellConfig c;
   c.split_radius = 10.0;
   c.outer_radius = 13.018;
   c.fill_height = 1.2;
-  c.transient_time = 3.0;
-  c.average_time = 6.0;
-  c.sample_interval = 0.1;
-  c.blocks = 3;
-  c.surface_depth = 5.0;  // the whole pack is the "surface layer"
-  c.bin_dr = 1.0;
-  const scene::CellRunResult r = scene::run_cell(c);
-  const auto& w = r.omega.surface_omega;
-  double inner_min = 1e9, outer_max = -1e9;
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    const double rc = 0.5 * (r.omega.r_edges[k] + r.omega.r_edges[k + 1]);
-    if (std::isnan(w[k])) continue;
-    if (rc < 0.6 * c.split_radius) inner_min = std::min(inner_min, w[k] / c.omega);
-    if (rc > 1.1 * c.split_radius) outer_max = std::max(outer_max, w[k] / c.omega);
-  }
-  std::printf("[measured] shallow pack (H = %.2f R_s): min omega/Omega over r < 0.6 R_s = %.3f, max over r > 1.1 R_s = %.3f\n",
-              r.packing.surface_height / c.split_radius, inner_min, outer_max);
-  EXPECT_GT(inner_min, 0.9);
+  Simulation sim = scene::build_cell(c);
+  const auto packing = scene::packing_stats(sim.particles(), c.outer_radius, 0.0);
+  sim.start_drive(c.omega);
+  sim.run(30000);  // 3 tau of spin-up
+  measure::OmegaGrid g;
+  g.r_max = c.outer_radius;
+  g.h_max = 4.0;
+  g.dh = 4.0;
+  g.surface_height = packing.surface_height;
+  g.surface_depth = 5.0;  // the whole pack
+  g.dr = 0.6 * c.split_radius;
+  measure::OmegaField inner(g, 20);
+  g.dr = 1.0;
+  measure::OmegaField ring(g, 20);
+  sim.add_observer(&inner, 1000);
+  sim.add_observer(&ring, 1000);
+  sim.run(60000);  // 6 tau, 60 samples in 3 blocks
+  const auto in = inner.result(), out = ring.result();
+  double outer_max = -1e9;
+  for (std::size_t k = 0; k < out.surface_omega.size(); ++k)
+    if (0.5 * (out.r_edges[k] + out.r_edges[k + 1]) > 1.1 * c.split_radius && !std::isnan(out.surface_omega[k]))
+      outer_max = std::max(outer_max, out.surface_omega[k] / c.omega);
+  std::printf("[measured] shallow pack (H = %.2f R_s): omega/Omega over r < 0.6 R_s = %.3f +- %.3f; max over r > 1.1 R_s = %.3f\n",
+              packing.surface_height / c.split_radius, in.surface_omega[0] / c.omega, in.surface_err[0] / c.omega,
+              outer_max);
+  EXPECT_GT(in.surface_omega[0] / c.omega, 0.9);
   EXPECT_LT(outer_max, 0.1);
+  // The grains resist the disk: the torque they exert on it opposes Omega, and is resolved.
+  std::printf("[measured] torque on the disk: %.2f +- %.2f m g d\n", in.drive_torque, in.drive_torque_err);
+  EXPECT_LT(in.drive_torque, 0.0);
+  EXPECT_LT(in.drive_torque_err, 0.5 * std::fabs(in.drive_torque));
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {

@@ -75,6 +75,43 @@ TEST(SlidingFriction, DeceleratesAtMuGThenRollsAtFiveSevenths) {
   EXPECT_CLOSE_REL(v_roll, 5.0 / 7.0 * v0, 0.01);
 }
 
+// The same on a frozen grain so large (d = 2000) that its top is flat to 1e-3 over the slide: this runs
+// the grain-grain path (lever arms at the intersection plane, spins of both partners, m_eff of a frozen
+// partner) instead of the wall path. The law's d is the mean diameter, 1000.5: the static overlap is
+// then 2.9e-3 d and the lever arm R - delta lowers the rolling speed by 0.26% (the path's 1e-3 curvature
+// adds ~0.1%), well inside 1%.
+TEST(SlidingFriction, OnAHugeFrozenGrainDeceleratesAtMuGThenRolls) {
+  const double v0 = 1.0, mu = 0.5, big = 2000.0, dt = 1e-4;
+  const double d_mean = 0.5 * (1.0 + big);
+  const double delta_eq = std::pow(std::sqrt(d_mean) / contact::ContactParams{}.k_n, 2.0 / 3.0);
+  ParticleStore p;
+  p.add({0, 0, -0.5 * big}, {}, big, Family::frozen_static, 0);
+  p.add({0, 0, 0.5 - delta_eq}, {}, 1.0, Family::mobile, 1);
+  SimulationParams sp;
+  sp.dt = dt;
+  sp.contact.mu = sp.contact.mu_wall = mu;
+  Simulation sim(std::move(p), sp);
+  sim.run(static_cast<long>(1.0 / dt));
+  sim.mutable_particles().v[1] = {v0, 0, 0};
+  sim.mutable_particles().w[1] = {};
+  Trace tr;
+  const long t0 = sim.step();
+  for (long k = 0; k < static_cast<long>(2.5 / dt); ++k) {
+    sim.run(1);
+    tr.t.push_back((sim.step() - t0) * dt);
+    tr.vx.push_back(sim.particles().v[1].x);
+    tr.wy.push_back(sim.particles().w[1].y);
+  }
+  const double t_stick = 2.0 / 7.0 * v0 / mu;
+  const double a = slope(tr, 0.05, t_stick - 0.1);
+  const double v_roll = mean_v(tr, t_stick + 0.3, 2.5);
+  test::report("on a frozen grain: deceleration / (mu g)", -a / mu, 1.0);
+  test::report("on a frozen grain: rolling speed / v0", v_roll / v0, 5.0 / 7.0);
+  EXPECT_CLOSE_REL(-a, mu, 0.01);
+  EXPECT_CLOSE_REL(v_roll, 5.0 / 7.0 * v0, 0.01);
+  EXPECT_GT(tr.wy.back(), 0.0);  // rolls forward: omega_y > 0 for motion along +x
+}
+
 TEST(SlidingFriction, FrictionlessFloorNeverSlowsTheGrain) {
   const Trace tr = slide(1.0, 0.0, 1e-4);
   EXPECT_DOUBLE_EQ(tr.vx.back(), 1.0);

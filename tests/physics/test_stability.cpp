@@ -54,6 +54,13 @@ TEST(Stability, NonFiniteVelocityStopsAtOnce) {
   EXPECT_EQ(sim.step(), 11);  // stopped at the step that saw it, not later
 }
 
+TEST(Stability, NonFiniteSpinStopsAtOnce) {
+  Simulation sim(head_on(1.0, 0.5), test::free_space(1e-4));
+  sim.mutable_particles().w[0].z = std::numeric_limits<double>::infinity();
+  const std::string msg = failure_of([&] { sim.run(1); });
+  EXPECT_NE(msg.find("non-finite"), std::string::npos) << msg;
+}
+
 TEST(Stability, BadInitialOverlapIsRejectedBeforeTheFirstStep) {
   const std::string msg = failure_of([] { Simulation sim(head_on(0.0, -0.2), test::free_space(1e-4)); });
   EXPECT_NE(msg.find("overlap 20"), std::string::npos) << msg;

@@ -421,7 +421,9 @@ TEST(CellSpecRelative, TangentialStiffnessFollowsNormalUnlessSet) {
   EXPECT_CLOSE_REL(parse("[contact]\nk_n = 1e5\n").config.contact.k_t, 1e5 * 2.0 / 7.0, 1e-15);
   EXPECT_EQ(parse("[contact]\nk_n = 1e5\nk_t = 1000\n").config.contact.k_t, 1000.0);
   EXPECT_EQ(parse("[contact]\nk_t = 1000\nk_n = 1e5\n").config.contact.k_t, 1000.0);
-  EXPECT_EQ(parse("[contact]\nk_t = 0\n").config.contact.k_t, 0.0);  // frictionless springs are allowed
+  // k_t = 0 is allowed for frictionless grains, and rejected where it would silently drop friction.
+  EXPECT_EQ(parse("[contact]\nk_t = 0\nmu = 0\nmu_wall = 0\n").config.contact.k_t, 0.0);
+  EXPECT_THROW(parse("[contact]\nk_t = 0\n"), SpecError);
 }
 
 // ---------------------------------------------------------------------------------------------------

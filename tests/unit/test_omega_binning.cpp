@@ -86,7 +86,7 @@ TEST(OmegaBinning, GrainAloneOnTheAxisGivesUndefinedNotInfinite) {
 
 TEST(OmegaBinning, RecoversImposedProfileWithinBinResolution) {
   // omega(r) = 0.5 - 0.5 erf((r - 5)/1.5): the bin value is an r^2-weighted mean of omega over the
-  // bin, so it may differ from omega(r_centre) by at most max|omega'| dr / 2 = 0.188 * 0.25 = 0.047.
+  // bin, so it may differ from omega(r_centre) by at most max|omega'| dr / 2 = 0.376 * 0.25 = 0.094.
   auto f = [](double r) { return 0.5 - 0.5 * std::erf((r - 5.0) / 1.5); };
   Simulation sim = imposed_rotation(f, false);
   measure::OmegaField field(grid(), 1);
@@ -103,6 +103,46 @@ TEST(OmegaBinning, RecoversImposedProfileWithinBinResolution) {
   std::printf("[measured] imposed erf profile: worst bin deviation %.4f (bound %.4f)\n", worst, bound);
   EXPECT_LE(worst, bound);
   EXPECT_GT(worst, 0.0);
+}
+
+TEST(OmegaBinning, HeightBinsAndPackingFractionPerBin) {
+  // omega depending on height only, omega = 0.01 * (layer index + 1): each height bin of the field and
+  // of the axial profile must return its own layer's value exactly; and the packing fraction of every
+  // field bin equals an independent count of the centres in it times the grain volume over the bin volume.
+  Rng rng(9);
+  ParticleStore p;
+  for (int iz = 0; iz < 5; ++iz)
+    for (int iy = -6; iy <= 6; ++iy)
+      for (int ix = -6; ix <= 6; ++ix) {
+        const Vec3 x{1.2 * ix + rng.uniform(-0.05, 0.05), 1.2 * iy + rng.uniform(-0.05, 0.05), 0.6 + 1.2 * iz};
+        if (std::hypot(x.x, x.y) > 7.5) continue;
+        const double w = 0.01 * (iz + 1);
+        p.add(x, {-w * x.y, w * x.x, 0}, 1.0, Family::mobile, static_cast<std::uint32_t>(p.size()));
+      }
+  Simulation sim(p, test::free_space(1e-4));
+  measure::OmegaGrid g = grid();
+  g.dr = 1.5;
+  g.axis_radius = 1.5;
+  measure::OmegaField field(g, 1);
+  field.observe(sim);
+  field.observe(sim);
+  const auto res = field.result();
+  const std::size_t nr = res.r_edges.size() - 1;
+  for (std::size_t ih = 0; ih < 5; ++ih) {
+    EXPECT_CLOSE_REL(res.axial_omega[ih], 0.01 * (ih + 1), 1e-12);
+    for (std::size_t ir = 0; ir < nr; ++ir) {
+      const std::size_t b = ih * nr + ir;
+      double n = 0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const double r = std::hypot(p.x[i].x, p.x[i].y);
+        if (r >= res.r_edges[ir] && r < res.r_edges[ir + 1] && p.x[i].z >= res.h_edges[ih] && p.x[i].z < res.h_edges[ih + 1]) n += 1;
+      }
+      const double volume = M_PI * (std::pow(res.r_edges[ir + 1], 2) - std::pow(res.r_edges[ir], 2)) * g.dh;
+      EXPECT_CLOSE_REL(res.packing_fraction[b], n * M_PI / 6.0 / volume, 1e-12);
+      if (n > 0) EXPECT_CLOSE_REL(res.omega[b], 0.01 * (ih + 1), 1e-12);
+    }
+  }
+  EXPECT_DOUBLE_EQ(res.r_edges.back(), g.r_max);  // the last bin ends at the wall
 }
 
 TEST(BlockAverage, ErrorMatchesTheSpreadOfIndependentBlocks) {

@@ -133,6 +133,36 @@ TEST(TangentialSpring, HistorySurvivesRebuildsAndReordering) {
   EXPECT_LT(worst, 1e-9);
 }
 
+TEST(TangentialSpring, ReplacingTheGrainSetKeepsHistories) {
+  // reset_particles (used to trim a pack) keeps the pair histories of the grains that remain. It
+  // re-primes forces with the full-step velocities, a perturbation of ~1e-6 d over 2,500 steps here;
+  // losing the histories instead moves grains by ~1e-1 d (next test), so 1e-4 d separates the two.
+  const ParticleStore start = settled_pack();
+  Simulation ref(start, tipped(0.5, 0));
+  Simulation reset(start, tipped(0.5, 0));
+  ref.run(5000);
+  reset.run(2500);
+  reset.reset_particles(reset.particles());
+  reset.run(2500);
+  const auto a = positions_by_id(ref), b = positions_by_id(reset);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, norm(a[k] - b[k]));
+  std::printf("[measured] reset_particles midway: largest position difference %.3g d\n", worst);
+  EXPECT_LT(worst, 1e-4);
+}
+
+TEST(TangentialSpring, ReorderRejectsOrdersThatAreNotPermutationsOrMoveFrozenGrains) {
+  ParticleStore p;
+  p.add({0, 0, 0}, {}, 1.0, Family::frozen_static, 0);
+  p.add({2, 0, 0}, {}, 1.0, Family::mobile, 1);
+  p.add({4, 0, 0}, {}, 1.0, Family::mobile, 2);
+  Simulation sim(std::move(p), test::free_space(1e-4));
+  EXPECT_THROW(sim.reorder({0, 1}), std::invalid_argument);
+  EXPECT_THROW(sim.reorder({0, 1, 1}), std::invalid_argument);
+  EXPECT_THROW(sim.reorder({1, 0, 2}), std::invalid_argument);
+  EXPECT_NO_THROW(sim.reorder({0, 2, 1}));
+}
+
 TEST(TangentialSpring, LosingHistoryWouldBeDetected) {
   // Dropping all pair histories once, midway, must move grains by far more than the 1e-9 d above.
   const ParticleStore start = settled_pack();
