@@ -64,7 +64,9 @@ TEST(OmegaBinning, RecoversRigidRotationExactlyIncludingGrainOnAxis) {
     }
     EXPECT_GT(filled, 20);
     for (double w : res.axial_omega) {
-      if (!std::isnan(w)) EXPECT_CLOSE_REL(w, omega, 1e-13);
+      if (!std::isnan(w)) {
+        EXPECT_CLOSE_REL(w, omega, 1e-13);
+      }
     }
     EXPECT_CLOSE_REL(res.axial_omega[0], omega, 1e-13);  // the bin with the on-axis grain is defined
   }
@@ -139,7 +141,9 @@ TEST(OmegaBinning, HeightBinsAndPackingFractionPerBin) {
       }
       const double volume = M_PI * (std::pow(res.r_edges[ir + 1], 2) - std::pow(res.r_edges[ir], 2)) * g.dh;
       EXPECT_CLOSE_REL(res.packing_fraction[b], n * M_PI / 6.0 / volume, 1e-12);
-      if (n > 0) EXPECT_CLOSE_REL(res.omega[b], 0.01 * (ih + 1), 1e-12);
+      if (n > 0) {
+        EXPECT_CLOSE_REL(res.omega[b], 0.01 * (ih + 1), 1e-12);
+      }
     }
   }
   EXPECT_DOUBLE_EQ(res.r_edges.back(), g.r_max);  // the last bin ends at the wall
