@@ -32,8 +32,9 @@ add_library(shear3d_io STATIC
   io/atomic_file.cpp
   io/run_file.cpp
   io/snapshot_writer.cpp
+  io/checkpoint.cpp
 )
-target_link_libraries(shear3d_io PUBLIC shear3d_physics PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json)
+target_link_libraries(shear3d_io PUBLIC shear3d_physics shear3d_revision PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json)
 target_compile_options(shear3d_io PRIVATE -Wall -Wextra -Wpedantic)
 
 # Spec parsing: the only library that includes the TOML parser.

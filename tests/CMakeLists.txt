@@ -30,3 +30,4 @@ shear3d_add_test(test_packing unit SOURCES unit/test_packing.cpp)
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shear3d>
                                    ${PROJECT_SOURCE_DIR}/experiments/cell.toml)
 set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 300)
+shear3d_add_test(test_restart unit SOURCES unit/test_restart.cpp LIBS shear3d_io)

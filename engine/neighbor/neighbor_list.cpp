@@ -1,6 +1,7 @@
 #include "neighbor/neighbor_list.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace dem {
 
@@ -62,6 +63,17 @@ void NeighborList::build(const ParticleStore& p) {
   if (with_history_) shear_.assign(first_.size(), Vec3{});
   x_at_build_ = p.x;
   ++builds_;
+}
+
+void NeighborList::restore(NeighborListState s) {
+  if (s.first.size() != s.second.size() || (with_history_ && s.shear.size() != s.first.size()) ||
+      (!with_history_ && !s.shear.empty()))
+    throw std::invalid_argument("NeighborList::restore: inconsistent state (pairs, history)");
+  first_ = std::move(s.first);
+  second_ = std::move(s.second);
+  shear_ = std::move(s.shear);
+  x_at_build_ = std::move(s.x_at_build);
+  builds_ = s.builds;
 }
 
 bool NeighborList::needs_rebuild(const ParticleStore& p) const {

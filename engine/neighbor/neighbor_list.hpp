@@ -16,6 +16,14 @@
 
 namespace dem {
 
+// Everything a list holds between builds: enough to continue a run bit for bit after a restart.
+struct NeighborListState {
+  std::vector<std::uint32_t> first, second;
+  std::vector<Vec3> shear;       // empty without friction
+  std::vector<Vec3> x_at_build;  // positions at the last build (the rebuild criterion)
+  long builds = 0;
+};
+
 struct HistoryEntry {
   std::uint64_t key;  // (lower id << 32) | higher id
   Vec3 shear;         // Delta s_t oriented as for (lower id, higher id)
@@ -41,6 +49,10 @@ class NeighborList {
   double skin() const { return skin_; }
   const CellGrid& grid() const { return grid_; }
   long builds() const { return builds_; }
+
+  NeighborListState state() const { return {first_, second_, shear_, x_at_build_, builds_}; }
+  // Takes a state captured from a list with the same skin and history setting.
+  void restore(NeighborListState s);
 
  private:
   double skin_;

@@ -18,6 +18,29 @@ Simulation::Simulation(ParticleStore particles, SimulationParams params)
   prepare();
 }
 
+Simulation::Simulation(SimulationState state, SimulationParams params)
+    : p_(std::move(state.particles)),
+      params_(params),
+      forces_(make_force_field(params.contact, params.walls, params.gravity)),
+      neighbors_(params.skin, forces_->has_history()),
+      guard_(params.guard, params.contact, params.walls),
+      drive_(state.drive),
+      step_(state.step),
+      rebuilds_since_sort_(state.rebuilds_since_sort) {
+  if (forces_->has_history() && !params_.walls.empty() && p_.wall_shear.size() != walls::WallSet::slots)
+    throw std::invalid_argument("Simulation: captured state lacks the wall histories this scene needs");
+  for (const auto& n : state.neighbors.first)
+    if (n >= p_.size()) throw std::invalid_argument("Simulation: captured pair list does not fit the grains");
+  for (const auto& n : state.neighbors.second)
+    if (n >= p_.size()) throw std::invalid_argument("Simulation: captured pair list does not fit the grains");
+  neighbors_.restore(std::move(state.neighbors));
+  guard_.check_containment(p_, step_, params_.dt);
+}
+
+SimulationState Simulation::capture() const {
+  return {p_, step_, drive_, neighbors_.state(), rebuilds_since_sort_};
+}
+
 void Simulation::reset_particles(ParticleStore particles) {
   // Grain-grain histories of the grains that remain are kept (matched by id), like the wall histories
   // that travel in the store: trimming a pack must not relax its friction springs.

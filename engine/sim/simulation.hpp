@@ -27,9 +27,22 @@ struct SimulationParams {
   GuardParams guard;
 };
 
+// The complete dynamical state of a simulation: restoring it continues the run bit for bit (the same
+// forces for the next half kick, the same list, rebuild and re-sort schedule, contact histories, drive).
+struct SimulationState {
+  ParticleStore particles;
+  long step = 0;
+  integrate::RotatingDrive drive;
+  NeighborListState neighbors;
+  long rebuilds_since_sort = 0;
+};
+
 class Simulation {
  public:
   Simulation(ParticleStore particles, SimulationParams params);
+  // Continues from a captured state; `params` must be those of the captured run.
+  Simulation(SimulationState state, SimulationParams params);
+  SimulationState capture() const;
 
   // Advances n steps, calling each observer every `every` steps (counted on the global step number).
   void run(long n_steps);

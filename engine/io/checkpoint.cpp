@@ -1,0 +1,143 @@
+#include "io/checkpoint.hpp"
+
+#include <stdexcept>
+
+#include "core/revision.hpp"
+#include "io/atomic_file.hpp"
+#include "io/h5_file.hpp"
+
+namespace dem::io {
+
+namespace {
+
+constexpr const char* kFormat = "shear3d-checkpoint";
+constexpr std::int64_t kVersion = 1;
+
+void put_vec3(H5File& f, const std::string& path, const std::vector<Vec3>& v) {
+  if (v.empty()) return;
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  f.write_doubles(path, std::span<const double>(&v[0].x, 3 * v.size()), {v.size(), 3});
+}
+void put_doubles(H5File& f, const std::string& path, const std::vector<double>& v) {
+  if (!v.empty()) f.write_doubles(path, v);
+}
+template <class T>
+void put_ints(H5File& f, const std::string& path, const std::vector<T>& v) {
+  if (v.empty()) return;
+  std::vector<std::int64_t> w(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) w[i] = static_cast<std::int64_t>(v[i]);
+  f.write_int64s(path, w);
+}
+
+std::vector<Vec3> get_vec3(const H5File& f, const std::string& path) {
+  std::vector<Vec3> out;
+  if (!f.exists(path)) return out;
+  const auto a = f.read_doubles(path);
+  if (a.dims.size() != 2 || a.dims[1] != 3) throw std::runtime_error("checkpoint: " + path + " is not [N][3]");
+  out.resize(a.dims[0]);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {a.values[3 * i], a.values[3 * i + 1], a.values[3 * i + 2]};
+  return out;
+}
+std::vector<double> get_doubles(const H5File& f, const std::string& path) {
+  return f.exists(path) ? f.read_doubles(path).values : std::vector<double>{};
+}
+template <class T>
+std::vector<T> get_ints(const H5File& f, const std::string& path) {
+  std::vector<T> out;
+  if (!f.exists(path)) return out;
+  for (std::int64_t x : f.read_int64s(path).values) out.push_back(static_cast<T>(x));
+  return out;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const SimulationState& s, const std::string& label) {
+  AtomicPath out(path);
+  {
+    H5File f = H5File::create(out.temp());
+    f.set_attribute("/", "format", kFormat);
+    f.set_attribute("/", "format_version", kVersion);
+    f.set_attribute("/", "code_revision", code_revision());
+    f.set_attribute("/", "label", label);
+    f.set_attribute("/", "step", static_cast<std::int64_t>(s.step));
+    f.set_attribute("/", "drive_omega", s.drive.omega);
+    f.set_attribute("/", "drive_start_step", static_cast<std::int64_t>(s.drive.start_step));
+    f.set_attribute("/", "n_frozen", static_cast<std::int64_t>(s.particles.n_frozen));
+    f.set_attribute("/", "rebuilds_since_sort", static_cast<std::int64_t>(s.rebuilds_since_sort));
+    f.set_attribute("/", "neighbor_builds", static_cast<std::int64_t>(s.neighbors.builds));
+    const ParticleStore& p = s.particles;
+    f.create_group("/particles");
+    f.set_attribute("/particles", "grains", static_cast<std::int64_t>(p.size()));
+    f.set_attribute("/particles", "wall_slots", static_cast<std::int64_t>(p.wall_shear.size()));
+    put_vec3(f, "/particles/x", p.x);
+    put_vec3(f, "/particles/v", p.v);
+    put_vec3(f, "/particles/w", p.w);
+    put_vec3(f, "/particles/f", p.f);
+    put_vec3(f, "/particles/t", p.t);
+    put_vec3(f, "/particles/x_ref", p.x_ref);
+    put_doubles(f, "/particles/radius", p.radius);
+    put_doubles(f, "/particles/mass", p.mass);
+    put_doubles(f, "/particles/inv_mass", p.inv_mass);
+    put_doubles(f, "/particles/inv_inertia", p.inv_inertia);
+    put_ints(f, "/particles/id", p.id);
+    std::vector<std::int64_t> family(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) family[i] = static_cast<std::int64_t>(p.family[i]);
+    put_ints(f, "/particles/family", family);
+    for (std::size_t k = 0; k < p.wall_shear.size(); ++k)
+      put_vec3(f, "/particles/wall_shear_" + std::to_string(k), p.wall_shear[k]);
+    f.create_group("/neighbors");
+    f.set_attribute("/neighbors", "pairs", static_cast<std::int64_t>(s.neighbors.first.size()));
+    put_ints(f, "/neighbors/first", s.neighbors.first);
+    put_ints(f, "/neighbors/second", s.neighbors.second);
+    put_vec3(f, "/neighbors/shear", s.neighbors.shear);
+    put_vec3(f, "/neighbors/x_at_build", s.neighbors.x_at_build);
+    f.close();
+  }
+  out.commit();
+}
+
+SimulationState read_checkpoint(const std::filesystem::path& path, std::string* label) {
+  const H5File f = H5File::open_read(path);
+  if (!f.has_attribute("/", "format") || f.read_attribute_string("/", "format") != kFormat)
+    throw std::runtime_error(path.string() + ": not a shear3d checkpoint");
+  if (f.read_attribute_int64("/", "format_version") != kVersion)
+    throw std::runtime_error(path.string() + ": unsupported checkpoint version");
+  if (label) *label = f.read_attribute_string("/", "label");
+  SimulationState s;
+  s.step = f.read_attribute_int64("/", "step");
+  s.drive.omega = f.read_attribute_double("/", "drive_omega");
+  s.drive.start_step = f.read_attribute_int64("/", "drive_start_step");
+  s.rebuilds_since_sort = f.read_attribute_int64("/", "rebuilds_since_sort");
+  ParticleStore& p = s.particles;
+  p.x = get_vec3(f, "/particles/x");
+  p.v = get_vec3(f, "/particles/v");
+  p.w = get_vec3(f, "/particles/w");
+  p.f = get_vec3(f, "/particles/f");
+  p.t = get_vec3(f, "/particles/t");
+  p.x_ref = get_vec3(f, "/particles/x_ref");
+  p.radius = get_doubles(f, "/particles/radius");
+  p.mass = get_doubles(f, "/particles/mass");
+  p.inv_mass = get_doubles(f, "/particles/inv_mass");
+  p.inv_inertia = get_doubles(f, "/particles/inv_inertia");
+  p.id = get_ints<std::uint32_t>(f, "/particles/id");
+  for (std::int64_t fam : get_ints<std::int64_t>(f, "/particles/family")) p.family.push_back(static_cast<Family>(fam));
+  p.n_frozen = static_cast<std::size_t>(f.read_attribute_int64("/", "n_frozen"));
+  const auto slots = f.read_attribute_int64("/particles", "wall_slots");
+  for (std::int64_t k = 0; k < slots; ++k) {
+    auto col = get_vec3(f, "/particles/wall_shear_" + std::to_string(k));
+    if (col.empty()) col.resize(p.size());
+    p.wall_shear.push_back(std::move(col));
+  }
+  const auto n = static_cast<std::size_t>(f.read_attribute_int64("/particles", "grains"));
+  for (std::size_t sz : {p.x.size(), p.v.size(), p.w.size(), p.f.size(), p.t.size(), p.x_ref.size(), p.radius.size(),
+                         p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.id.size(), p.family.size()})
+    if (sz != n) throw std::runtime_error(path.string() + ": particle columns have inconsistent lengths");
+  s.neighbors.first = get_ints<std::uint32_t>(f, "/neighbors/first");
+  s.neighbors.second = get_ints<std::uint32_t>(f, "/neighbors/second");
+  s.neighbors.shear = get_vec3(f, "/neighbors/shear");
+  s.neighbors.x_at_build = get_vec3(f, "/neighbors/x_at_build");
+  s.neighbors.builds = f.read_attribute_int64("/", "neighbor_builds");
+  return s;
+}
+
+}  // namespace dem::io

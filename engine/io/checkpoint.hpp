@@ -1,0 +1,23 @@
+// Checkpoint files: a SimulationState on disk, so a run killed at any moment resumes from its last
+// checkpoint and continues bit for bit (every double is stored exactly; nothing is recomputed).
+//
+// Layout (format "shear3d-checkpoint", format_version 1; [N] grains, [P] listed pairs):
+//   /            attrs format, format_version, step, drive_omega, drive_start_step, n_frozen,
+//                      rebuilds_since_sort, neighbor_builds, code_revision, and a free `label`
+//   /particles/{x,v,w,f,t,x_ref} [N][3]; {radius,mass,inv_mass,inv_inertia} [N]; {id,family} [N] int64
+//   /particles/wall_shear_<k> [N][3] for each wall-history slot (attr wall_slots)
+//   /neighbors/{first,second} [P] int64; shear [P][3] (with friction); x_at_build [N][3]
+// Empty arrays are not written; their absence reads back as empty. Written atomically.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "sim/simulation.hpp"
+
+namespace dem::io {
+
+void write_checkpoint(const std::filesystem::path& path, const SimulationState& state, const std::string& label = "");
+SimulationState read_checkpoint(const std::filesystem::path& path, std::string* label = nullptr);
+
+}  // namespace dem::io

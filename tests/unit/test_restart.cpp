@@ -1,0 +1,125 @@
+// Capturing and restoring a simulation's state continues the run bit for bit: the basis of
+// checkpoint/resume. Checked on a driven cell with frequent rebuilds and re-sorts in the window.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstring>
+
+#include <filesystem>
+
+#include "io/checkpoint.hpp"
+#include "scene/cell_run.hpp"
+
+namespace dem {
+namespace {
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+scene::CellConfig small_driven_cell() {
+  scene::CellConfig c;
+  c.split_radius = 4.0;
+  c.outer_radius = 1.3018 * 4.0;
+  c.fill_height = 2.5;
+  c.skin = 0.05;               // rebuild often...
+  c.sort_every_rebuilds = 2;   // ...and re-sort at every other rebuild
+  c.omega = 0.1;               // turn fast enough to move the disk grains past the skin
+  return c;
+}
+
+TEST(Restart, RestoredStateContinuesBitForBit) {
+  const scene::CellConfig c = small_driven_cell();
+  Simulation original = scene::build_cell(c);
+  original.start_drive(c.omega);
+  original.run(3000);
+  const SimulationState saved = original.capture();
+  const long builds_at_capture = original.neighbor_builds();
+
+  original.run(4000);
+  Simulation restored(saved, scene::simulation_params(c));
+  restored.run(4000);
+
+  EXPECT_GT(original.neighbor_builds() - builds_at_capture, 5);  // the window saw rebuilds and sorts
+  EXPECT_EQ(restored.step(), original.step());
+  EXPECT_EQ(restored.neighbor_builds(), original.neighbor_builds());
+  const auto& a = original.particles();
+  const auto& b = restored.particles();
+  EXPECT_TRUE(same_bits(a.x, b.x));
+  EXPECT_TRUE(same_bits(a.v, b.v));
+  EXPECT_TRUE(same_bits(a.w, b.w));
+  EXPECT_TRUE(same_bits(a.f, b.f));
+  EXPECT_TRUE(same_bits(a.t, b.t));
+  EXPECT_TRUE(same_bits(a.id, b.id));
+  ASSERT_EQ(a.wall_shear.size(), b.wall_shear.size());
+  for (std::size_t s = 0; s < a.wall_shear.size(); ++s) EXPECT_TRUE(same_bits(a.wall_shear[s], b.wall_shear[s]));
+  EXPECT_TRUE(same_bits(original.capture().neighbors.shear, restored.capture().neighbors.shear));
+}
+
+TEST(Restart, RestartingFromParticlesAloneIsNotBitwise) {
+  // What the full state buys: a new Simulation from the particles alone forgets the pair histories
+  // and the list schedule, and the trajectories part at once.
+  const scene::CellConfig c = small_driven_cell();
+  Simulation original = scene::build_cell(c);
+  original.start_drive(c.omega);
+  original.run(3000);
+  Simulation from_particles(original.particles(), scene::simulation_params(c));
+  from_particles.start_drive(c.omega);
+  original.run(1000);
+  from_particles.run(1000);
+  EXPECT_FALSE(same_bits(original.particles().x, from_particles.particles().x));
+}
+
+TEST(Restart, InconsistentStateIsRejected) {
+  const scene::CellConfig c = small_driven_cell();
+  Simulation sim = scene::build_cell(c);
+  SimulationState s = sim.capture();
+  s.neighbors.shear.pop_back();
+  EXPECT_THROW(Simulation(s, scene::simulation_params(c)), std::invalid_argument);
+  s = sim.capture();
+  s.neighbors.second.back() = static_cast<std::uint32_t>(s.particles.size());
+  EXPECT_THROW(Simulation(s, scene::simulation_params(c)), std::invalid_argument);
+}
+
+TEST(Restart, CheckpointFileRoundTripResumesBitForBit) {
+  // The same continuation, through an HDF5 checkpoint on disk.
+  const scene::CellConfig c = small_driven_cell();
+  Simulation original = scene::build_cell(c);
+  original.start_drive(c.omega);
+  original.run(2000);
+  const auto dir = std::filesystem::temp_directory_path() / ("shear3d_ckpt_" + std::to_string(::getpid()));
+  const auto file = dir / "checkpoint.h5";
+  io::write_checkpoint(file, original.capture(), "test");
+  original.run(3000);
+  std::string label;
+  Simulation resumed(io::read_checkpoint(file, &label), scene::simulation_params(c));
+  resumed.run(3000);
+  EXPECT_EQ(label, "test");
+  EXPECT_EQ(resumed.step(), original.step());
+  EXPECT_TRUE(same_bits(original.particles().x, resumed.particles().x));
+  EXPECT_TRUE(same_bits(original.particles().v, resumed.particles().v));
+  EXPECT_TRUE(same_bits(original.particles().w, resumed.particles().w));
+  EXPECT_TRUE(same_bits(original.capture().neighbors.shear, resumed.capture().neighbors.shear));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Restart, FrictionlessCheckpointHasNoHistoryAndStillResumes) {
+  scene::CellConfig c = small_driven_cell();
+  c.contact.mu = c.contact.mu_wall = 0.0;
+  Simulation original = scene::build_cell(c);
+  original.start_drive(c.omega);
+  const auto dir = std::filesystem::temp_directory_path() / ("shear3d_ckpt0_" + std::to_string(::getpid()));
+  io::write_checkpoint(dir / "c.h5", original.capture());
+  Simulation resumed(io::read_checkpoint(dir / "c.h5"), scene::simulation_params(c));
+  EXPECT_TRUE(resumed.capture().neighbors.shear.empty());
+  EXPECT_TRUE(resumed.particles().wall_shear.empty());
+  original.run(1000);
+  resumed.run(1000);
+  EXPECT_TRUE(same_bits(original.particles().x, resumed.particles().x));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dem
