@@ -10,12 +10,14 @@
 #include <fstream>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "apps/progress.hpp"
 #include "core/error.hpp"
 #include "core/revision.hpp"
 #include "core/rng.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_file.hpp"
 #include "io/snapshot_writer.hpp"
 #include "scene/bottom_layer.hpp"
@@ -58,6 +60,25 @@ int run_command(const RunArgs& a) {
   std::filesystem::create_directories(dir);
   const auto run_path = dir / "run.h5";
   const auto failure_path = dir / "run.failed.txt";
+  const auto checkpoint_path = dir / "checkpoint.h5";
+  // Temp files of a process that was killed while writing are litter: the files they were to replace
+  // are either absent or complete.
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(e.path());
+  // A checkpoint left by an interrupted run of this very spec is resumed; one of another spec is not.
+  std::optional<scene::CellCheckpoint> resume;
+  if (std::filesystem::exists(checkpoint_path)) {
+    std::string label;
+    try {
+      scene::CellCheckpoint k = io::read_cell_checkpoint(checkpoint_path, &label);
+      if (label == spec.text) resume = std::move(k);
+      else fmt::print(stderr, "note: {} was written for another spec; starting afresh\n", checkpoint_path.string());
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "note: ignoring unreadable checkpoint {}: {}\n", checkpoint_path.string(), e.what());
+    }
+    if (!resume) std::filesystem::remove(checkpoint_path);
+  }
+  if (resume) fmt::print(stderr, "resuming from {} at step {} ({})\n", checkpoint_path.string(), resume->sim.step, resume->stage);
   // An earlier result must not pass for this run's if this one fails.
   std::filesystem::remove(run_path);
   std::filesystem::remove(failure_path);
@@ -79,9 +100,13 @@ int run_command(const RunArgs& a) {
       snapshots = std::make_unique<io::H5mdSnapshotWriter>(dir / "snapshots.h5", sim.particles(), "shear3d", code_revision());
     snapshots->append(sim.particles(), sim.step(), sim.time());
   };
+  scene::CheckpointHooks hooks;
+  hooks.every_steps = spec.config.checkpoint_interval > 0 ? spec.config.steps(spec.config.checkpoint_interval) : 0;
+  hooks.save = [&](const scene::CellCheckpoint& k) { io::write_cell_checkpoint(checkpoint_path, k, spec.text); };
+  hooks.resume = resume ? &*resume : nullptr;
   scene::CellRunResult result;
   try {
-    result = scene::run_cell(spec.config, progress_fn(progress), snapshot);
+    result = scene::run_cell(spec.config, progress_fn(progress), snapshot, hooks);
   } catch (const StabilityError& e) {
     progress.finish();
     if (snapshots) snapshots->close();  // keep the frames leading up to the failure
@@ -92,6 +117,7 @@ int run_command(const RunArgs& a) {
   if (snapshots) snapshots->close();
   meta.finished_utc = utc_now();
   io::write_run_file(run_path, result, meta);
+  std::filesystem::remove(checkpoint_path);  // the run is complete: nothing left to resume
 
   const auto& pk = result.packing;
   fmt::print("grains: {} mobile + {} frozen; packing fraction {:.3f}; surface height H_s = {:.2f} d ({:.3f} R_s)\n",

@@ -49,16 +49,7 @@ std::vector<T> get_ints(const H5File& f, const std::string& path) {
   return out;
 }
 
-}  // namespace
-
-void write_checkpoint(const std::filesystem::path& path, const SimulationState& s, const std::string& label) {
-  AtomicPath out(path);
-  {
-    H5File f = H5File::create(out.temp());
-    f.set_attribute("/", "format", kFormat);
-    f.set_attribute("/", "format_version", kVersion);
-    f.set_attribute("/", "code_revision", code_revision());
-    f.set_attribute("/", "label", label);
+void put_state(H5File& f, const SimulationState& s) {
     f.set_attribute("/", "step", static_cast<std::int64_t>(s.step));
     f.set_attribute("/", "drive_omega", s.drive.omega);
     f.set_attribute("/", "drive_start_step", static_cast<std::int64_t>(s.drive.start_step));
@@ -91,18 +82,31 @@ void write_checkpoint(const std::filesystem::path& path, const SimulationState& 
     put_ints(f, "/neighbors/second", s.neighbors.second);
     put_vec3(f, "/neighbors/shear", s.neighbors.shear);
     put_vec3(f, "/neighbors/x_at_build", s.neighbors.x_at_build);
-    f.close();
-  }
-  out.commit();
 }
 
-SimulationState read_checkpoint(const std::filesystem::path& path, std::string* label) {
-  const H5File f = H5File::open_read(path);
+H5File create_file(const std::filesystem::path& temp, const std::string& kind, const std::string& label) {
+  H5File f = H5File::create(temp);
+  f.set_attribute("/", "format", kFormat);
+  f.set_attribute("/", "format_version", kVersion);
+  f.set_attribute("/", "kind", kind);
+  f.set_attribute("/", "code_revision", code_revision());
+  f.set_attribute("/", "label", label);
+  return f;
+}
+
+H5File open_file(const std::filesystem::path& path, const std::string& kind, std::string* label) {
+  H5File f = H5File::open_read(path);
   if (!f.has_attribute("/", "format") || f.read_attribute_string("/", "format") != kFormat)
     throw std::runtime_error(path.string() + ": not a shear3d checkpoint");
   if (f.read_attribute_int64("/", "format_version") != kVersion)
     throw std::runtime_error(path.string() + ": unsupported checkpoint version");
+  if (f.read_attribute_string("/", "kind") != kind)
+    throw std::runtime_error(path.string() + ": a '" + f.read_attribute_string("/", "kind") + "' checkpoint, not '" + kind + "'");
   if (label) *label = f.read_attribute_string("/", "label");
+  return f;
+}
+
+SimulationState get_state(const H5File& f, const std::filesystem::path& path) {
   SimulationState s;
   s.step = f.read_attribute_int64("/", "step");
   s.drive.omega = f.read_attribute_double("/", "drive_omega");
@@ -138,6 +142,105 @@ SimulationState read_checkpoint(const std::filesystem::path& path, std::string* 
   s.neighbors.x_at_build = get_vec3(f, "/neighbors/x_at_build");
   s.neighbors.builds = f.read_attribute_int64("/", "neighbor_builds");
   return s;
+}
+
+void put_block(H5File& f, const std::string& g, const measure::BlockRatio::State& b) {
+  f.create_group(g);
+  f.set_attribute(g, "blocks", static_cast<std::int64_t>(b.blocks));
+  put_doubles(f, g + "/num", b.num);
+  put_doubles(f, g + "/den", b.den);
+  put_doubles(f, g + "/num_total", b.num_total);
+  put_doubles(f, g + "/den_total", b.den_total);
+  put_doubles(f, g + "/sum_q", b.sum_q);
+  put_doubles(f, g + "/sum_q2", b.sum_q2);
+  put_ints(f, g + "/n_q", b.n_q);
+}
+
+measure::BlockRatio::State get_block(const H5File& f, const std::string& g) {
+  measure::BlockRatio::State b;
+  b.blocks = static_cast<std::size_t>(f.read_attribute_int64(g, "blocks"));
+  b.num = get_doubles(f, g + "/num");
+  b.den = get_doubles(f, g + "/den");
+  b.num_total = get_doubles(f, g + "/num_total");
+  b.den_total = get_doubles(f, g + "/den_total");
+  b.sum_q = get_doubles(f, g + "/sum_q");
+  b.sum_q2 = get_doubles(f, g + "/sum_q2");
+  b.n_q = get_ints<std::size_t>(f, g + "/n_q");
+  return b;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const SimulationState& s, const std::string& label) {
+  AtomicPath out(path);
+  {
+    H5File f = create_file(out.temp(), "simulation", label);
+    put_state(f, s);
+    f.close();
+  }
+  out.commit();
+}
+
+SimulationState read_checkpoint(const std::filesystem::path& path, std::string* label) {
+  const H5File f = open_file(path, "simulation", label);
+  return get_state(f, path);
+}
+
+void write_cell_checkpoint(const std::filesystem::path& path, const scene::CellCheckpoint& k, const std::string& label) {
+  AtomicPath out(path);
+  {
+    H5File f = create_file(out.temp(), "cell", label);
+    put_state(f, k.sim);
+    f.create_group("/protocol");
+    f.set_attribute("/protocol", "stage", k.stage);
+    f.set_attribute("/protocol", "transient_end_step", static_cast<std::int64_t>(k.transient_end_step));
+    f.set_attribute("/protocol", "average_end_step", static_cast<std::int64_t>(k.average_end_step));
+    f.set_attribute("/protocol", "mobile", static_cast<std::int64_t>(k.packing.mobile));
+    f.set_attribute("/protocol", "frozen", static_cast<std::int64_t>(k.packing.frozen));
+    f.set_attribute("/protocol", "bulk_fraction", k.packing.bulk_fraction);
+    f.set_attribute("/protocol", "surface_height", k.packing.surface_height);
+    f.set_attribute("/protocol", "top_centre", k.packing.top_centre);
+    f.set_attribute("/protocol", "settle_time", k.settle.time);
+    f.set_attribute("/protocol", "settle_ke_per_grain", k.settle.ke_per_grain);
+    f.create_group("/field");
+    f.set_attribute("/field", "samples", static_cast<std::int64_t>(k.field.samples));
+    put_block(f, "/field/field", k.field.field);
+    put_block(f, "/field/surface", k.field.surface);
+    put_block(f, "/field/axial", k.field.axial);
+    put_block(f, "/field/torque", k.field.torque);
+    put_doubles(f, "/field/volume", k.field.volume);
+    put_doubles(f, "/field/field_count", k.field.field_count);
+    put_doubles(f, "/field/surface_count", k.field.surface_count);
+    put_doubles(f, "/field/axial_count", k.field.axial_count);
+    f.close();
+  }
+  out.commit();
+}
+
+scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, std::string* label) {
+  const H5File f = open_file(path, "cell", label);
+  scene::CellCheckpoint k;
+  k.sim = get_state(f, path);
+  k.stage = f.read_attribute_string("/protocol", "stage");
+  k.transient_end_step = f.read_attribute_int64("/protocol", "transient_end_step");
+  k.average_end_step = f.read_attribute_int64("/protocol", "average_end_step");
+  k.packing.mobile = static_cast<std::size_t>(f.read_attribute_int64("/protocol", "mobile"));
+  k.packing.frozen = static_cast<std::size_t>(f.read_attribute_int64("/protocol", "frozen"));
+  k.packing.bulk_fraction = f.read_attribute_double("/protocol", "bulk_fraction");
+  k.packing.surface_height = f.read_attribute_double("/protocol", "surface_height");
+  k.packing.top_centre = f.read_attribute_double("/protocol", "top_centre");
+  k.settle.time = f.read_attribute_double("/protocol", "settle_time");
+  k.settle.ke_per_grain = f.read_attribute_double("/protocol", "settle_ke_per_grain");
+  k.field.samples = f.read_attribute_int64("/field", "samples");
+  k.field.field = get_block(f, "/field/field");
+  k.field.surface = get_block(f, "/field/surface");
+  k.field.axial = get_block(f, "/field/axial");
+  k.field.torque = get_block(f, "/field/torque");
+  k.field.volume = get_doubles(f, "/field/volume");
+  k.field.field_count = get_doubles(f, "/field/field_count");
+  k.field.surface_count = get_doubles(f, "/field/surface_count");
+  k.field.axial_count = get_doubles(f, "/field/axial_count");
+  return k;
 }
 
 }  // namespace dem::io

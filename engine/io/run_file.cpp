@@ -50,6 +50,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "average_time", c.average_time);
   f("", "sample_interval", c.sample_interval);
   f("", "blocks", c.blocks);
+  f("", "checkpoint_interval", c.checkpoint_interval);
   f("", "bin_dr", c.bin_dr);
   f("", "bin_dh", c.bin_dh);
   f("", "surface_depth", c.surface_depth);
@@ -58,7 +59,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "seed", c.seed);
 }
 // A new CellConfig field changes its size: add it to visit_config, then update this number.
-static_assert(sizeof(CellConfig) == 304, "CellConfig changed: record the new field in visit_config");
+static_assert(sizeof(CellConfig) == 312, "CellConfig changed: record the new field in visit_config");
 
 std::string config_json(const CellConfig& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -136,6 +137,8 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   f.set_attribute("/", "effects", r.effects);
   f.set_attribute("/", "command_line", meta.command_line);
   f.set_attribute("/", "neighbor_builds", static_cast<std::int64_t>(r.neighbor_builds));
+  // -1, or the step of the checkpoint this process resumed (timings then cover only the resumed part).
+  f.set_attribute("/", "resumed_from_step", static_cast<std::int64_t>(r.resumed_from_step));
 
   f.create_group("/parameters");
   write_config_attributes(f, "/parameters", r.config);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace dem::measure {
 
@@ -9,6 +10,15 @@ void BlockRatio::resize(std::size_t bins) {
   for (auto* v : {&num_, &den_, &num_total_, &den_total_, &sum_q_, &sum_q2_}) v->assign(bins, 0.0);
   n_q_.assign(bins, 0);
   blocks_ = 0;
+}
+
+void BlockRatio::restore(const State& s) {
+  const std::size_t n = num_.size();
+  for (const auto* v : {&s.num, &s.den, &s.num_total, &s.den_total, &s.sum_q, &s.sum_q2})
+    if (v->size() != n) throw std::invalid_argument("BlockRatio::restore: wrong number of bins");
+  if (s.n_q.size() != n) throw std::invalid_argument("BlockRatio::restore: wrong number of bins");
+  num_ = s.num, den_ = s.den, num_total_ = s.num_total, den_total_ = s.den_total;
+  sum_q_ = s.sum_q, sum_q2_ = s.sum_q2, n_q_ = s.n_q, blocks_ = s.blocks;
 }
 
 void BlockRatio::end_block() {

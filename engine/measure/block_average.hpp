@@ -27,6 +27,15 @@ class BlockRatio {
   };
   Result result() const;
   std::size_t blocks() const { return blocks_; }
+
+  // Everything accumulated so far, to resume an interrupted average bit for bit.
+  struct State {
+    std::vector<double> num, den, num_total, den_total, sum_q, sum_q2;
+    std::vector<std::size_t> n_q;
+    std::size_t blocks = 0;
+  };
+  State state() const { return {num_, den_, num_total_, den_total_, sum_q_, sum_q2_, n_q_, blocks_}; }
+  void restore(const State& s);
   std::size_t bins() const { return num_.size(); }
 
  private:

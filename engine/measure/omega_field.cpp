@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "sim/simulation.hpp"
 
@@ -61,6 +62,23 @@ void OmegaField::observe(const Simulation& sim) {
 
   if (++samples_ % samples_per_block_ == 0)
     for (auto* acc : {&field_, &surface_, &axial_, &torque_}) acc->end_block();
+}
+
+OmegaField::State OmegaField::state() const {
+  return {field_.state(), surface_.state(), axial_.state(), torque_.state(), volume_, field_count_, surface_count_,
+          axial_count_, samples_};
+}
+
+void OmegaField::restore(const State& s) {
+  if (s.volume.size() != volume_.size() || s.field_count.size() != field_count_.size() ||
+      s.surface_count.size() != surface_count_.size() || s.axial_count.size() != axial_count_.size())
+    throw std::invalid_argument("OmegaField::restore: the state was taken on another grid");
+  field_.restore(s.field);
+  surface_.restore(s.surface);
+  axial_.restore(s.axial);
+  torque_.restore(s.torque);
+  volume_ = s.volume, field_count_ = s.field_count, surface_count_ = s.surface_count, axial_count_ = s.axial_count;
+  samples_ = s.samples;
 }
 
 OmegaResult OmegaField::result() const {

@@ -48,6 +48,15 @@ class OmegaField final : public Observer {
   OmegaResult result() const;  // closes no block: call after a whole number of blocks
   const OmegaGrid& grid() const { return grid_; }
 
+  // The accumulated sums, to resume an interrupted average bit for bit.
+  struct State {
+    BlockRatio::State field, surface, axial, torque;
+    std::vector<double> volume, field_count, surface_count, axial_count;
+    long samples = 0;
+  };
+  State state() const;
+  void restore(const State& s);  // for a field with the same grid
+
  private:
   OmegaGrid grid_;
   int nr_, nh_;

@@ -41,6 +41,7 @@ struct CellConfig {
   double average_time = 50.0;               // tau of averaging
   double sample_interval = 0.1;             // tau between samples
   int blocks = 10;                          // blocks for the error estimate
+  double checkpoint_interval = 10.0;        // tau between checkpoints of the driven stages; 0: none
   // measurement
   double bin_dr = 0.5, bin_dh = 0.5;        // d
   double surface_depth = 1.0;               // d

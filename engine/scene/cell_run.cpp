@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -44,16 +45,6 @@ class SnapshotObserver final : public Observer {
 
 constexpr long kProgressEvery = 2000;  // steps between progress callbacks
 
-StageTiming timed_run(Simulation& sim, const std::string& name, long steps, const ProgressFn& progress) {
-  StageProgress hook(progress, name, sim.step(), steps);
-  if (progress) sim.add_observer(&hook, kProgressEvery);
-  const auto t0 = Clock::now();
-  sim.run(steps);
-  StageTiming t{name, steps, seconds_since(t0), 0.0};
-  t.particle_steps_per_s = t.wall_s > 0 ? static_cast<double>(steps) * sim.particles().size() / t.wall_s : 0.0;
-  sim.clear_observers();
-  return t;
-}
 
 }  // namespace
 
@@ -102,57 +93,113 @@ Simulation build_cell(const CellConfig& c, SettleReport* settle_report, const Pr
   return sim;
 }
 
-CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const SnapshotFn& snapshot) {
+namespace {
+
+measure::OmegaGrid omega_grid(const CellConfig& c, const PackingStats& packing) {
+  measure::OmegaGrid grid;
+  grid.r_max = c.outer_radius;
+  grid.h_max = std::ceil((packing.top_centre + 1.0) / c.bin_dh) * c.bin_dh;
+  grid.dr = c.bin_dr;
+  grid.dh = c.bin_dh;
+  grid.surface_height = packing.surface_height;
+  grid.surface_depth = c.surface_depth;
+  grid.axis_radius = c.axis_radius;
+  return grid;
+}
+
+// Runs `sim` up to global step `end`, handing a checkpoint to the hooks at every global multiple of
+// every_steps on the way. Capturing is const, so checkpoints never change the trajectory.
+void run_until(Simulation& sim, long end, const CheckpointHooks& hooks, const std::function<CellCheckpoint()>& snapshot_state) {
+  while (sim.step() < end) {
+    long n = end - sim.step();
+    if (hooks.every_steps > 0 && hooks.save) n = std::min(n, hooks.every_steps - sim.step() % hooks.every_steps);
+    sim.run(n);
+    if (hooks.every_steps > 0 && hooks.save && sim.step() % hooks.every_steps == 0 && sim.step() < end)
+      hooks.save(snapshot_state());
+  }
+}
+
+}  // namespace
+
+CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const SnapshotFn& snapshot,
+                       const CheckpointHooks& hooks) {
   if (c.blocks < 2) throw InputError("measurement needs at least 2 blocks for an error estimate");
   CellRunResult out;
   out.config = c;
   const auto t_all = Clock::now();
-
-  const auto t_build = Clock::now();
-  Simulation sim = build_cell(c, &out.settle, progress);
-  out.stages.push_back({"build+settle", c.steps(out.settle.time), seconds_since(t_build), 0.0});
-  out.packing = packing_stats(sim.particles(), c.outer_radius, 0.0);
-  out.effects = sim.forces().describe() + (c.omega != 0.0 ? ", rotating bottom" : "");
-
-  sim.start_drive(c.omega);
-  out.stages.push_back(timed_run(sim, "transient", c.steps(c.transient_time), progress));
-
   const long sample_every = std::max(1L, c.steps(c.sample_interval));
   const long samples_per_block =
       std::max(1L, static_cast<long>(std::llround(c.average_time / c.sample_interval / c.blocks)));
-  measure::OmegaGrid grid;
-  grid.r_max = c.outer_radius;
-  grid.h_max = std::ceil((out.packing.top_centre + 1.0) / c.bin_dh) * c.bin_dh;
-  grid.dr = c.bin_dr;
-  grid.dh = c.bin_dh;
-  grid.surface_height = out.packing.surface_height;
-  grid.surface_depth = c.surface_depth;
-  grid.axis_radius = c.axis_radius;
-  measure::OmegaField field(grid, samples_per_block);
-  // Observers fire on global step numbers: extend the transient to a sampling boundary first, so that
-  // the averaging samples the same steps however the run was reached.
-  const long pad = (sample_every - sim.step() % sample_every) % sample_every;
-  sim.run(pad);
-  out.stages.back().steps += pad;
   const long average_steps = sample_every * samples_per_block * c.blocks;
-  sim.add_observer(&field, sample_every);
-  SnapshotObserver snap(snapshot);
-  if (snapshot && c.snapshot_interval > 0.0) sim.add_observer(&snap, std::max(1L, c.steps(c.snapshot_interval)));
-  StageProgress hook(progress, "average", sim.step(), average_steps);
-  if (progress) sim.add_observer(&hook, kProgressEvery);
-  const auto t_avg = Clock::now();
-  sim.run(average_steps);
-  StageTiming avg{"average", average_steps, seconds_since(t_avg), 0.0};
-  avg.particle_steps_per_s = avg.wall_s > 0 ? static_cast<double>(average_steps) * sim.particles().size() / avg.wall_s : 0.0;
-  out.stages.push_back(avg);
-  sim.clear_observers();
+
+  // Start, or pick up a checkpoint.
+  std::optional<Simulation> sim;
+  long transient_end = 0, average_end = 0;
+  if (hooks.resume) {
+    const CellCheckpoint& r = *hooks.resume;
+    out.packing = r.packing;
+    out.settle = r.settle;
+    transient_end = r.transient_end_step;
+    average_end = r.average_end_step;
+    sim.emplace(r.sim, simulation_params(c));
+    out.resumed_from_step = sim->step();
+    out.stages.push_back({"build+settle", 0, 0.0, 0.0});
+  } else {
+    const auto t_build = Clock::now();
+    sim.emplace(build_cell(c, &out.settle, progress));
+    out.stages.push_back({"build+settle", c.steps(out.settle.time), seconds_since(t_build), 0.0});
+    out.packing = packing_stats(sim->particles(), c.outer_radius, 0.0);
+    sim->start_drive(c.omega);
+    // The averaging starts on a sampling boundary: observers fire on global step numbers.
+    transient_end = sim->step() + c.steps(c.transient_time);
+    transient_end += (sample_every - transient_end % sample_every) % sample_every;
+    average_end = transient_end + average_steps;
+  }
+  out.effects = sim->forces().describe() + (c.omega != 0.0 ? ", rotating bottom" : "");
+  measure::OmegaField field(omega_grid(c, out.packing), samples_per_block);
+  auto state = [&](const char* stage) {
+    return [&, stage] {
+      CellCheckpoint k{stage, sim->capture(), out.packing, out.settle, transient_end, average_end, {}};
+      if (std::string(stage) == "average") k.field = field.state();
+      return k;
+    };
+  };
+
+  // Transient: driven flow, discarded.
+  {
+    const long from = sim->step();
+    StageProgress hook(progress, "transient", from, std::max(0L, transient_end - from));
+    if (progress) sim->add_observer(&hook, kProgressEvery);
+    const auto t0 = Clock::now();
+    run_until(*sim, transient_end, hooks, state("transient"));
+    sim->clear_observers();
+    StageTiming t{"transient", sim->step() - from, seconds_since(t0), 0.0};
+    t.particle_steps_per_s = t.wall_s > 0 ? static_cast<double>(t.steps) * sim->particles().size() / t.wall_s : 0.0;
+    out.stages.push_back(t);
+  }
+
+  // Average.
+  if (hooks.resume && hooks.resume->stage == "average") field.restore(hooks.resume->field);
+  {
+    const long from = sim->step();
+    sim->add_observer(&field, sample_every);
+    SnapshotObserver snap(snapshot);
+    if (snapshot && c.snapshot_interval > 0.0) sim->add_observer(&snap, std::max(1L, c.steps(c.snapshot_interval)));
+    StageProgress hook(progress, "average", from, average_end - from);
+    if (progress) sim->add_observer(&hook, kProgressEvery);
+    const auto t0 = Clock::now();
+    run_until(*sim, average_end, hooks, state("average"));
+    sim->clear_observers();
+    StageTiming t{"average", sim->step() - from, seconds_since(t0), 0.0};
+    t.particle_steps_per_s = t.wall_s > 0 ? static_cast<double>(t.steps) * sim->particles().size() / t.wall_s : 0.0;
+    out.stages.push_back(t);
+  }
   out.omega = field.result();
-  out.neighbor_builds = sim.neighbor_builds();
+  out.neighbor_builds = sim->neighbor_builds();
   out.wall_s = seconds_since(t_all);
-  const auto& tr = out.stages[1];
-  const double driven_wall = tr.wall_s + avg.wall_s;
-  out.particle_steps_per_s =
-      driven_wall > 0 ? static_cast<double>(tr.steps + average_steps) * sim.particles().size() / driven_wall : 0.0;
+  const double driven_wall = out.stages[1].wall_s + out.stages[2].wall_s;
+  const long driven_steps = out.stages[1].steps + out.stages[2].steps;
+  out.particle_steps_per_s = driven_wall > 0 ? static_cast<double>(driven_steps) * sim->particles().size() / driven_wall : 0.0;
   return out;
 }
 

@@ -28,7 +28,8 @@ struct CellRunResult {
   std::string effects;               // the active physics, as the force field describes it
   long neighbor_builds = 0;
   double wall_s = 0.0;               // whole run
-  double particle_steps_per_s = 0.0; // of the driven stages (transient + average)
+  double particle_steps_per_s = 0.0; // of the driven stages (transient + average) run by this process
+  long resumed_from_step = -1;       // >= 0: this process resumed a checkpoint taken at that step
 };
 
 // Called as stages progress: (stage name, steps done in stage, steps in stage, simulation).
@@ -36,10 +37,29 @@ using ProgressFn = std::function<void(const std::string&, long, long, const Simu
 // Called every snapshot_interval during the averaging stage (if snapshot_interval > 0).
 using SnapshotFn = std::function<void(const Simulation&)>;
 
+// The state of a cell run in its driven stages: enough to resume it so that the result is bitwise
+// the one of an uninterrupted run.
+struct CellCheckpoint {
+  std::string stage;              // "transient" or "average"
+  SimulationState sim;
+  PackingStats packing;
+  SettleReport settle;
+  long transient_end_step = 0;    // global step numbers at which the stages end
+  long average_end_step = 0;
+  measure::OmegaField::State field;  // the averages so far (stage "average")
+};
+
+struct CheckpointHooks {
+  long every_steps = 0;                               // 0: no checkpoints
+  std::function<void(const CellCheckpoint&)> save;    // called at global multiples of every_steps
+  const CellCheckpoint* resume = nullptr;             // continue this run instead of starting one
+};
+
 // Builds the settled, trimmed, undriven cell.
 Simulation build_cell(const CellConfig& cfg, SettleReport* settle_report = nullptr, const ProgressFn& progress = {});
 SimulationParams simulation_params(const CellConfig& cfg);
 
-CellRunResult run_cell(const CellConfig& cfg, const ProgressFn& progress = {}, const SnapshotFn& snapshot = {});
+CellRunResult run_cell(const CellConfig& cfg, const ProgressFn& progress = {}, const SnapshotFn& snapshot = {},
+                       const CheckpointHooks& checkpoints = {});
 
 }  // namespace dem::scene

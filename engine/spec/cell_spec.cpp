@@ -115,6 +115,8 @@ const std::vector<KeyDef>& keys() {
       [](CellConfig& c) -> double& { return c.sample_interval; }, 0.0, kInf, true);
     t.push_back({"protocol", "blocks", Kind::integer, "-", "averaging blocks for the error estimate (>= 2)", {},
                  [](CellConfig& c) -> int& { return c.blocks; }, {}, {}, 2, 1e6});
+    R("protocol", "checkpoint_interval", "tau", "checkpoints of the driven stages every (0: none); a repeated run resumes",
+      [](CellConfig& c) -> double& { return c.checkpoint_interval; }, 0.0, kInf, false);
     R("measurement", "bin_dr", "d", "radial bin width", [](CellConfig& c) -> double& { return c.bin_dr; }, 0.0, kInf,
       true);
     R("measurement", "bin_dh", "d", "height bin width", [](CellConfig& c) -> double& { return c.bin_dh; }, 0.0, kInf,

@@ -43,5 +43,27 @@ contains unstable_hint "$tmp/err" "try dt <="
 [ -f "$tmp/unstable/run.h5" ] && { echo "FAIL unstable: run.h5 exists"; fails=$((fails + 1)); } || passes=$((passes + 1))
 [ -f "$tmp/unstable/run.failed.txt" ] && passes=$((passes + 1)) || { echo "FAIL unstable: no run.failed.txt"; fails=$((fails + 1)); }
 
+# kill -9 in the middle of a run, repeat the command: it resumes from the last checkpoint and its
+# fields are bitwise those of an uninterrupted run.
+small=(--quiet --set geometry.split_radius=4 --set geometry.fill_height=2.0 --set protocol.transient_time=0.5
+       --set protocol.average_time=1.5 --set protocol.blocks=3 --set protocol.checkpoint_interval=0.1)
+expect uninterrupted 0 "$bin" run "$spec" --out "$tmp/whole" "${small[@]}"
+"$bin" run "$spec" --out "$tmp/killed" "${small[@]}" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 600); do [ -f "$tmp/killed/checkpoint.h5" ] && break; sleep 0.1; done
+sleep 0.3
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+if [ -f "$tmp/killed/checkpoint.h5" ] && [ ! -f "$tmp/killed/run.h5" ]; then passes=$((passes + 1)); else
+  echo "FAIL kill: expected a checkpoint and no run.h5 after kill -9"; fails=$((fails + 1)); fi
+expect resumed 0 "$bin" run "$spec" --out "$tmp/killed" "${small[@]}"
+contains resumed_note "$tmp/err" "resuming from"
+for d in /field/omega /field/omega_err /profiles/axial/omega /profiles/surface/omega; do
+  h5dump -m %.17g -d "$d" "$tmp/whole/run.h5" | grep -v HDF5 >"$tmp/a" 2>/dev/null
+  h5dump -m %.17g -d "$d" "$tmp/killed/run.h5" | grep -v HDF5 >"$tmp/b" 2>/dev/null
+  if [ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b"; then passes=$((passes + 1)); else
+    echo "FAIL resume: $d differs from the uninterrupted run"; fails=$((fails + 1)); fi
+done
+[ -f "$tmp/killed/checkpoint.h5" ] && { echo "FAIL resume: checkpoint left after completion"; fails=$((fails + 1)); } || passes=$((passes + 1))
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

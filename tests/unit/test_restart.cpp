@@ -121,5 +121,44 @@ TEST(Restart, FrictionlessCheckpointHasNoHistoryAndStillResumes) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Restart, ResumedCellRunGivesTheUninterruptedFieldsBitForBit) {
+  // A cell run hands out checkpoints in its transient and averaging stages; runs resumed from one of
+  // each must end with exactly the uninterrupted result (and checkpointing must not perturb the run).
+  scene::CellConfig c = small_driven_cell();
+  c.transient_time = 0.3;
+  c.average_time = 0.6;
+  c.sample_interval = 0.01;
+  c.blocks = 3;
+  const scene::CellRunResult plain = scene::run_cell(c);
+  std::vector<scene::CellCheckpoint> saved;
+  scene::CheckpointHooks hooks;
+  hooks.every_steps = 1000;
+  hooks.save = [&](const scene::CellCheckpoint& k) { saved.push_back(k); };
+  const scene::CellRunResult with_checkpoints = scene::run_cell(c, {}, {}, hooks);
+  EXPECT_TRUE(same_bits(plain.omega.omega, with_checkpoints.omega.omega));
+  const scene::CellCheckpoint* in_transient = nullptr;
+  const scene::CellCheckpoint* in_average = nullptr;
+  for (const auto& k : saved) {
+    if (k.stage == "transient" && !in_transient) in_transient = &k;
+    if (k.stage == "average" && k.sim.step < k.average_end_step - 1000) in_average = &k;  // mid-average
+  }
+  ASSERT_NE(in_transient, nullptr);
+  ASSERT_NE(in_average, nullptr);
+  for (const scene::CellCheckpoint* k : {in_transient, in_average}) {
+    scene::CheckpointHooks resume;
+    resume.resume = k;
+    const scene::CellRunResult r = scene::run_cell(c, {}, {}, resume);
+    SCOPED_TRACE(k->stage);
+    EXPECT_EQ(r.resumed_from_step, k->sim.step);
+    EXPECT_TRUE(same_bits(plain.omega.omega, r.omega.omega));
+    EXPECT_TRUE(same_bits(plain.omega.omega_err, r.omega.omega_err));
+    EXPECT_TRUE(same_bits(plain.omega.count, r.omega.count));
+    EXPECT_TRUE(same_bits(plain.omega.surface_omega, r.omega.surface_omega));
+    EXPECT_TRUE(same_bits(plain.omega.axial_omega, r.omega.axial_omega));
+    EXPECT_EQ(plain.omega.samples, r.omega.samples);
+    EXPECT_EQ(plain.omega.drive_torque, r.omega.drive_torque);
+  }
+}
+
 }  // namespace
 }  // namespace dem
