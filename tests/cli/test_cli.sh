@@ -46,12 +46,12 @@ contains unstable_hint "$tmp/err" "try dt <="
 # kill -9 in the middle of a run, repeat the command: it resumes from the last checkpoint and its
 # fields are bitwise those of an uninterrupted run.
 small=(--quiet --set geometry.split_radius=4 --set geometry.fill_height=2.0 --set protocol.transient_time=0.5
-       --set protocol.average_time=1.5 --set protocol.blocks=3 --set protocol.checkpoint_interval=0.1)
+       --set protocol.average_time=4.0 --set protocol.blocks=4 --set protocol.checkpoint_interval=0.1)
 expect uninterrupted 0 "$bin" run "$spec" --out "$tmp/whole" "${small[@]}"
 "$bin" run "$spec" --out "$tmp/killed" "${small[@]}" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 600); do [ -f "$tmp/killed/checkpoint.h5" ] && break; sleep 0.1; done
-sleep 0.3
+# Kill at the first checkpoint: ~45,000 driven steps are still ahead, seconds of work even on a busy machine.
+for _ in $(seq 1200); do [ -f "$tmp/killed/checkpoint.h5" ] && break; sleep 0.05; done
 kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
 if [ -f "$tmp/killed/checkpoint.h5" ] && [ ! -f "$tmp/killed/run.h5" ]; then passes=$((passes + 1)); else
   echo "FAIL kill: expected a checkpoint and no run.h5 after kill -9"; fails=$((fails + 1)); fi

@@ -237,7 +237,7 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   EXPECT_EQ(j.at("contact").at("k_n").get<double>(), 1.25e5);
   EXPECT_EQ(j.at("contact").at("mu_wall").get<double>(), 0.25);
   EXPECT_EQ(j.at("guard").at("max_speed").get<double>(), 12.5);
-  EXPECT_EQ(j.size(), 27u);  // top-level fields incl. the two nested objects
+  EXPECT_EQ(j.size(), 28u);  // top-level fields incl. the two nested objects
   EXPECT_EQ(j.at("contact").size(), 7u);
   EXPECT_EQ(j.at("guard").size(), 3u);
 }
