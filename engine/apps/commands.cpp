@@ -92,6 +92,7 @@ int run_command(const RunArgs& a) {
   meta.command_line = a.command_line;
   meta.started_utc = utc_now();
   meta.seed = spec.config.seed;
+  meta.run_id = spec.run_id;
 
   Progress progress(a.quiet);
   std::unique_ptr<io::H5mdSnapshotWriter> snapshots;
@@ -179,6 +180,7 @@ int check_command(const SpecArgs& a) {
   const long driven = c.steps(c.transient_time) + c.steps(c.average_time);
   fmt::print("# resolved spec ({})\n{}\n", spec.source, spec.text);
   fmt::print("# scene\n");
+  fmt::print("run id: {}\n", spec.run_id);
   fmt::print("effects: {}{}\n", forces->describe(), c.omega != 0.0 ? ", rotating bottom" : "");
   fmt::print("bottom: {} frozen grains ({} rotating with the disk r < R_s)\n", bottom.size(),
              std::count(bottom.family.begin(), bottom.family.end(), Family::frozen_rotating));

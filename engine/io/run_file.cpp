@@ -137,6 +137,7 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   f.set_attribute("/", "effects", r.effects);
   f.set_attribute("/", "command_line", meta.command_line);
   f.set_attribute("/", "neighbor_builds", static_cast<std::int64_t>(r.neighbor_builds));
+  f.set_attribute("/", "run_id", meta.run_id);
   // -1, or the step of the checkpoint this process resumed (timings then cover only the resumed part).
   f.set_attribute("/", "resumed_from_step", static_cast<std::int64_t>(r.resumed_from_step));
 

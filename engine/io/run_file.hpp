@@ -7,7 +7,8 @@
 //   /                  attrs  format = "shear3d-run", format_version = 1, code_revision, seed (uint64),
 //                             started_utc, finished_utc (ISO 8601 strings), wall_s (s, whole run),
 //                             particle_steps_per_s (driven stages), effects (active physics),
-//                             command_line, neighbor_builds, resumed_from_step (-1: not resumed)
+//                             command_line, neighbor_builds, resumed_from_step (-1: not resumed),
+//                             run_id (hash of the resolved physics)
 //   /parameters        attrs  every CellConfig field by name (split_radius, outer_radius, fill_height,
 //                             bottom_diameter, floor (0/1), diameter, polydispersity, normal_law (string),
 //                             k_n, k_t, gamma_n, gamma_t, mu, mu_wall, omega, gravity, dt, skin,
@@ -50,6 +51,7 @@ namespace dem::io {
 struct RunMetadata {
   std::string code_revision, spec_text, spec_path, command_line, started_utc, finished_utc;
   std::uint64_t seed = 0;
+  std::string run_id;  // hash of the resolved physics (spec::ResolvedSpec::run_id)
 };
 
 // Throws std::runtime_error if the result's arrays are inconsistent with its bins (nothing is written

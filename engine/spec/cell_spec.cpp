@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -37,6 +38,7 @@ struct KeyDef {
   double lo = -kInf, hi = kInf;                 // allowed range
   bool lo_open = false;                         // lo itself excluded
   std::vector<std::string> choices = {};        // for text
+  bool affects_result = true;                   // part of the run id
 };
 
 KeyDef real(const char* s, const char* n, const char* unit, const char* help, std::function<double&(CellConfig&)> f,
@@ -117,6 +119,7 @@ const std::vector<KeyDef>& keys() {
                  [](CellConfig& c) -> int& { return c.blocks; }, {}, {}, 2, 1e6});
     R("protocol", "checkpoint_interval", "tau", "checkpoints of the driven stages every (0: none); a repeated run resumes",
       [](CellConfig& c) -> double& { return c.checkpoint_interval; }, 0.0, kInf, false);
+    t.back().affects_result = false;  // resumed and uninterrupted runs are bitwise equal (tested)
     R("measurement", "bin_dr", "d", "radial bin width", [](CellConfig& c) -> double& { return c.bin_dr; }, 0.0, kInf,
       true);
     R("measurement", "bin_dh", "d", "height bin width", [](CellConfig& c) -> double& { return c.bin_dh; }, 0.0, kInf,
@@ -127,6 +130,7 @@ const std::vector<KeyDef>& keys() {
       [](CellConfig& c) -> double& { return c.axis_radius; }, 0.0, kInf, true);
     R("output", "snapshot_interval", "tau", "H5MD particle snapshots every (0: none)",
       [](CellConfig& c) -> double& { return c.snapshot_interval; }, 0.0, kInf, false);
+    t.back().affects_result = false;
     t.push_back({"run", "seed", Kind::seed, "-", "random seed of the packing", {}, {}, {}, {}});
     return t;
   }();
@@ -345,10 +349,11 @@ std::string format_value(const KeyDef& k, const CellConfig& c0) {
   return os.str();
 }
 
-std::string resolved_text(const CellConfig& c) {
+std::string resolved_text(const CellConfig& c, bool result_keys_only = false) {
   std::ostringstream os;
   std::string section;
   for (const auto& k : keys()) {
+    if (result_keys_only && !k.affects_result) continue;
     if (section != k.section) {
       os << (section.empty() ? "" : "\n") << "[" << k.section << "]\n";
       section = k.section;
@@ -356,6 +361,18 @@ std::string resolved_text(const CellConfig& c) {
     os << k.name << " = " << format_value(k, c) << "\n";
   }
   return os.str();
+}
+
+// FNV-1a, 64 bit (Fowler, Noll, Vo): deterministic everywhere, enough to tell specs apart.
+std::string run_id_of(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 }  // namespace
@@ -384,7 +401,7 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
   if (!applied.set_keys.count("geometry.outer_radius")) c.outer_radius = 1.3018 * c.split_radius;
   if (!applied.set_keys.count("contact.k_t")) c.contact.k_t = 2.0 / 7.0 * c.contact.k_n;
   check_consistency(c, name);
-  return {c, resolved_text(c), name};
+  return {c, resolved_text(c), name, run_id_of(resolved_text(c, true))};
 }
 
 ResolvedSpec load_cell_spec(const std::string& path, const std::vector<std::string>& overrides) {

@@ -23,6 +23,10 @@ struct ResolvedSpec {
   scene::CellConfig config;
   std::string text;     // the resolved spec as TOML (every key, defaults filled in)
   std::string source;   // file it came from
+  // The run's identity: 16 hex digits hashing the resolved values of every key that can change the
+  // result (not output.snapshot_interval or protocol.checkpoint_interval, which provably do not).
+  // The same physics written differently (comments, order, "0.4R_s" vs 4.0) has the same id.
+  std::string run_id;
 };
 
 // Parses `path` and applies `overrides` ("section.key=value", TOML value syntax; bare words are strings).

@@ -633,5 +633,30 @@ TEST(CellSpec, LoadFromFile) {
   EXPECT_THROW(spec::load_cell_spec(missing), SpecError);
 }
 
+TEST(CellSpecRunId, SamePhysicsSameIdWhateverTheSpelling) {
+  const auto a = parse("[geometry]\nsplit_radius = 10.0\nfill_height = \"0.4R_s\"\n");
+  const auto b = parse("# a comment\n[geometry]\nfill_height = 4.0   # the same H\nsplit_radius = 10\n");
+  EXPECT_EQ(a.run_id.size(), 16u);
+  EXPECT_EQ(a.run_id.find_first_not_of("0123456789abcdef"), std::string::npos);
+  EXPECT_EQ(a.run_id, b.run_id);
+  EXPECT_EQ(a.run_id, parse("", {"geometry.fill_height=0.4R_s"}).run_id);
+}
+
+TEST(CellSpecRunId, OutputAndCheckpointCadenceDoNotChangeTheId) {
+  const auto base = parse("");
+  EXPECT_EQ(base.run_id, parse("", {"output.snapshot_interval=5"}).run_id);
+  EXPECT_EQ(base.run_id, parse("", {"protocol.checkpoint_interval=0"}).run_id);
+}
+
+TEST(CellSpecRunId, EveryResultKeyChangesTheId) {
+  const auto base = parse("").run_id;
+  for (const char* o : {"contact.k_n=1e5", "geometry.fill_height=5.0", "run.seed=2", "drive.omega=0.02",
+                        "integration.dt=5e-5", "measurement.bin_dr=1.0", "protocol.average_time=60",
+                        "contact.normal_law=hooke", "geometry.floor=false", "integration.skin=0.3"}) {
+    SCOPED_TRACE(o);
+    EXPECT_NE(parse("", {o}).run_id, base);
+  }
+}
+
 }  // namespace
 }  // namespace dem

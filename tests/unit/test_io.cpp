@@ -184,7 +184,7 @@ dem::scene::CellRunResult synthetic_result() {
 
 dem::io::RunMetadata synthetic_meta(const std::string& revision = "v0.1-3-gabcdef123456") {
   return {revision, "[cell]\nsplit_radius = 7.5  # d\n", "specs/cell.toml", "shear3d run specs/cell.toml",
-          "2024-01-02T03:04:05Z", "2024-01-02T03:05:26Z", kSeed};
+          "2024-01-02T03:04:05Z", "2024-01-02T03:05:26Z", kSeed, "0123456789abcdef"};
 }
 
 TEST_F(IoTest, RunFileRoundTripsBitForBit) {
