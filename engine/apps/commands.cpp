@@ -65,14 +65,16 @@ int run_command(const RunArgs& a) {
   // are either absent or complete.
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(e.path());
-  // A checkpoint left by an interrupted run of this very spec is resumed; one of another spec is not.
+  // A checkpoint left by an interrupted run with this run id (the same physics) is resumed; one of
+  // another run is not.
   std::optional<scene::CellCheckpoint> resume;
   if (std::filesystem::exists(checkpoint_path)) {
     std::string label;
     try {
       scene::CellCheckpoint k = io::read_cell_checkpoint(checkpoint_path, &label);
-      if (label == spec.text) resume = std::move(k);
-      else fmt::print(stderr, "note: {} was written for another spec; starting afresh\n", checkpoint_path.string());
+      if (label == spec.run_id) resume = std::move(k);
+      else fmt::print(stderr, "note: {} belongs to another run (id {}, this one {}); starting afresh\n",
+                      checkpoint_path.string(), label, spec.run_id);
     } catch (const std::exception& e) {
       fmt::print(stderr, "note: ignoring unreadable checkpoint {}: {}\n", checkpoint_path.string(), e.what());
     }
@@ -103,7 +105,7 @@ int run_command(const RunArgs& a) {
   };
   scene::CheckpointHooks hooks;
   hooks.every_steps = spec.config.checkpoint_interval > 0 ? spec.config.steps(spec.config.checkpoint_interval) : 0;
-  hooks.save = [&](const scene::CellCheckpoint& k) { io::write_cell_checkpoint(checkpoint_path, k, spec.text); };
+  hooks.save = [&](const scene::CellCheckpoint& k) { io::write_cell_checkpoint(checkpoint_path, k, spec.run_id); };
   hooks.resume = resume ? &*resume : nullptr;
   scene::CellRunResult result;
   try {

@@ -55,7 +55,8 @@ for _ in $(seq 1200); do [ -f "$tmp/killed/checkpoint.h5" ] && break; sleep 0.05
 kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
 if [ -f "$tmp/killed/checkpoint.h5" ] && [ ! -f "$tmp/killed/run.h5" ]; then passes=$((passes + 1)); else
   echo "FAIL kill: expected a checkpoint and no run.h5 after kill -9"; fails=$((fails + 1)); fi
-expect resumed 0 "$bin" run "$spec" --out "$tmp/killed" "${small[@]}"
+# The resume may change the checkpoint cadence: it does not change the run id.
+expect resumed 0 "$bin" run "$spec" --out "$tmp/killed" "${small[@]}" --set protocol.checkpoint_interval=0.2
 contains resumed_note "$tmp/err" "resuming from"
 for d in /field/omega /field/omega_err /profiles/axial/omega /profiles/surface/omega; do
   h5dump -m %.17g -d "$d" "$tmp/whole/run.h5" | grep -v HDF5 >"$tmp/a" 2>/dev/null
