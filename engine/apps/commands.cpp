@@ -55,7 +55,7 @@ void write_text_atomically(const std::filesystem::path& path, const std::string&
 }  // namespace
 
 int run_command(const RunArgs& a) {
-  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides);
+  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides, a.presets);
   const std::filesystem::path dir(a.out_dir);
   std::filesystem::create_directories(dir);
   const auto run_path = dir / "run.h5";
@@ -134,7 +134,7 @@ int run_command(const RunArgs& a) {
 }
 
 int bench_command(const BenchArgs& a) {
-  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides);
+  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides, a.presets);
   Progress progress(a.quiet);
   Simulation sim = scene::build_cell(spec.config, nullptr, progress_fn(progress));
   progress.finish();
@@ -166,7 +166,7 @@ int bench_command(const BenchArgs& a) {
 }
 
 int check_command(const SpecArgs& a) {
-  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides);
+  const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides, a.presets);
   const scene::CellConfig& c = spec.config;
   // Grain counts: the bottom exactly (it is cheap to lay), the mobile grains from the fill volume at
   // a packing fraction of 0.58.

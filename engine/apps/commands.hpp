@@ -8,7 +8,8 @@ namespace dem::app {
 
 struct SpecArgs {
   std::string spec;
-  std::vector<std::string> overrides;  // --set key=value
+  std::vector<std::string> presets;    // --preset FILE: partial specs merged over the spec, in order
+  std::vector<std::string> overrides;  // --set key=value, applied last
 };
 
 struct RunArgs : SpecArgs {

@@ -1,5 +1,5 @@
 // shear3d: split-bottom Couette cell simulations (Cheng et al., PRL 96, 038001 (2006)).
-//   shear3d run SPEC --out DIR [--set key=value ...]   simulate, write DIR/run.h5
+//   shear3d run SPEC --out DIR [--preset FILE ...] [--set key=value ...]   simulate, write DIR/run.h5
 //   shear3d bench SPEC [--steps N] [--set ...]          throughput of the driven cell; last line JSON
 //   shear3d check SPEC [--set ...]                      validate and print the resolved scene
 //   shear3d keys                                        every spec key with unit and default
@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   auto* run_cmd = cli.add_subcommand("run", "simulate one cell and write DIR/run.h5");
   run_cmd->add_option("spec", run.spec, "cell spec (TOML)")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out_dir, "output directory")->required();
+  run_cmd->add_option("--preset", run.presets, "partial spec merged over SPEC (repeatable, in order)")
+      ->check(CLI::ExistingFile);
   run_cmd->add_option("--set", run.overrides, "override a spec key: section.key=value (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress on stderr");
 
@@ -31,12 +33,16 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--steps", bench.steps, "timed steps per repeat")->check(CLI::Range(1L, 1000000000L));
   bench_cmd->add_option("--warmup", bench.warmup, "untimed driven steps first")->check(CLI::Range(0L, 1000000000L));
   bench_cmd->add_option("--repeats", bench.repeats, "repeats (the median is reported)")->check(CLI::Range(1, 1000));
+  bench_cmd->add_option("--preset", bench.presets, "partial spec merged over SPEC (repeatable, in order)")
+      ->check(CLI::ExistingFile);
   bench_cmd->add_option("--set", bench.overrides, "override a spec key: section.key=value (repeatable)");
   bench_cmd->add_flag("--quiet", bench.quiet, "no progress on stderr");
 
   app::SpecArgs check;
   auto* check_cmd = cli.add_subcommand("check", "validate a spec and print the resolved scene");
   check_cmd->add_option("spec", check.spec, "cell spec (TOML)")->required()->check(CLI::ExistingFile);
+  check_cmd->add_option("--preset", check.presets, "partial spec merged over SPEC (repeatable, in order)")
+      ->check(CLI::ExistingFile);
   check_cmd->add_option("--set", check.overrides, "override a spec key: section.key=value (repeatable)");
 
   auto* keys_cmd = cli.add_subcommand("keys", "list every spec key with its unit and default");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -336,9 +337,15 @@ std::string format_value(const KeyDef& k, const CellConfig& c0) {
   switch (k.kind) {
     case Kind::real:
     case Kind::length: {
+      // The shortest text that reads back as the same double (so 29.2, not 29.199999999999999).
+      char buf[64];
       const double x = k.real(c);
-      os << x;
-      if (os.str().find_first_of(".eEn") == std::string::npos) os << ".0";
+      const bool plain = x == 0.0 || (std::fabs(x) >= 1e-5 && std::fabs(x) < 1e16);
+      const auto end =
+          std::to_chars(buf, buf + sizeof buf, x, plain ? std::chars_format::fixed : std::chars_format::scientific).ptr;
+      std::string text(buf, end);
+      if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+      os << text;
       break;
     }
     case Kind::integer: os << k.integer(c); break;
@@ -377,16 +384,30 @@ std::string run_id_of(const std::string& text) {
 
 }  // namespace
 
-ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
-  CellConfig c;
-  Applied applied;
-  toml::table root;
+namespace {
+toml::table parse_layer(const std::string& text, const std::string& name) {
   try {
-    root = toml::parse(text, name);
+    return toml::parse(text, name);
   } catch (const toml::parse_error& e) {
     throw SpecError(where(e.source(), name) + ": " + std::string(e.description()));
   }
-  apply_table(root, name, c, applied);
+}
+}  // namespace
+
+ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, const std::vector<std::string>& overrides,
+                             const std::vector<SpecLayer>& presets) {
+  CellConfig c;
+  Applied applied;
+  std::vector<toml::table> layers;  // kept alive: queued relative values point into their nodes
+  layers.reserve(presets.size() + 1);
+  layers.push_back(parse_layer(text, name));
+  apply_table(layers.back(), name, c, applied);
+  std::string source = name;
+  for (const auto& preset : presets) {
+    layers.push_back(parse_layer(preset.text, preset.name));
+    apply_table(layers.back(), preset.name, c, applied);
+    source += " + " + preset.name;
+  }
   std::vector<toml::table> override_tables;
   for (const auto& o : overrides) override_tables.push_back(override_table(o));
   for (const auto& t : override_tables) apply_table(t, name, c, applied);
@@ -400,16 +421,25 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
   }
   if (!applied.set_keys.count("geometry.outer_radius")) c.outer_radius = 1.3018 * c.split_radius;
   if (!applied.set_keys.count("contact.k_t")) c.contact.k_t = 2.0 / 7.0 * c.contact.k_n;
-  check_consistency(c, name);
-  return {c, resolved_text(c), name, run_id_of(resolved_text(c, true))};
+  check_consistency(c, source);
+  return {c, resolved_text(c), source, run_id_of(resolved_text(c, true))};
 }
 
-ResolvedSpec load_cell_spec(const std::string& path, const std::vector<std::string>& overrides) {
+namespace {
+std::string read_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SpecError(path + ":1:1: cannot open the spec file");
   std::stringstream buf;
   buf << in.rdbuf();
-  return parse_cell_spec(buf.str(), path, overrides);
+  return buf.str();
+}
+}  // namespace
+
+ResolvedSpec load_cell_spec(const std::string& path, const std::vector<std::string>& overrides,
+                            const std::vector<std::string>& presets) {
+  std::vector<SpecLayer> layers;
+  for (const auto& p : presets) layers.push_back({read_file(p), p});
+  return parse_cell_spec(read_file(path), path, overrides, layers);
 }
 
 std::string describe_keys() {

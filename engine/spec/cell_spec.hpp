@@ -29,11 +29,20 @@ struct ResolvedSpec {
   std::string run_id;
 };
 
-// Parses `path` and applies `overrides` ("section.key=value", TOML value syntax; bare words are strings).
-ResolvedSpec load_cell_spec(const std::string& path, const std::vector<std::string>& overrides = {});
+// A partial spec merged over the base (e.g. experiments/presets/smoke.toml): the same keys, any subset.
+struct SpecLayer {
+  std::string text;
+  std::string name;  // file name used in messages
+};
+
+// Parses `path`, merges the `presets` over it in order, then applies `overrides` ("section.key=value",
+// TOML value syntax; bare words are strings). Later layers win; validation runs on the result.
+ResolvedSpec load_cell_spec(const std::string& path, const std::vector<std::string>& overrides = {},
+                            const std::vector<std::string>& presets = {});
 // Same, from text (for tests); `name` stands for the file name in messages.
 ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name,
-                             const std::vector<std::string>& overrides = {});
+                             const std::vector<std::string>& overrides = {},
+                             const std::vector<SpecLayer>& presets = {});
 
 // The documentation of every key: section.key, unit, default, meaning (for `shear3d check --keys`).
 std::string describe_keys();

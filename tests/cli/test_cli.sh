@@ -20,6 +20,8 @@ contains() {  # contains NAME FILE TEXT
 expect help 0 "$bin" --help
 expect check 0 "$bin" check "$spec"
 contains check_effects "$tmp/out" "effects: gravity, hertz normal, viscous normal damping"
+expect preset 0 "$bin" check "$spec" --preset "$(dirname "$spec")/presets/paper.toml"
+contains preset_radius "$tmp/out" "split_radius = 29.2"
 expect keys 0 "$bin" keys
 contains keys_kn "$tmp/out" "contact.k_n"
 

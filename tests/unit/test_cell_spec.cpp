@@ -658,5 +658,35 @@ TEST(CellSpecRunId, EveryResultKeyChangesTheId) {
   }
 }
 
+TEST(CellSpecPresets, PresetsMergeOverTheBaseAndOverridesWinLast) {
+  const std::string base = "[geometry]\nsplit_radius = 10.0\nfill_height = \"0.4R_s\"\n[protocol]\naverage_time = 50.0\n";
+  const spec::SpecLayer small{"[geometry]\nsplit_radius = 6.0\n[protocol]\naverage_time = 10.0\n", "presets/small.toml"};
+  const spec::SpecLayer later{"[protocol]\naverage_time = 12.0\n", "presets/later.toml"};
+  const auto r = spec::parse_cell_spec(base, "cell.toml", {}, {small, later});
+  EXPECT_EQ(r.config.split_radius, 6.0);
+  EXPECT_EQ(r.config.fill_height, 0.4 * 6.0);         // relative lengths resolve against the merged R_s
+  EXPECT_EQ(r.config.outer_radius, 1.3018 * 6.0);
+  EXPECT_EQ(r.config.average_time, 12.0);             // the later preset wins
+  EXPECT_EQ(r.source, "cell.toml + presets/small.toml + presets/later.toml");
+  const auto o = spec::parse_cell_spec(base, "cell.toml", {"protocol.average_time=7"}, {small, later});
+  EXPECT_EQ(o.config.average_time, 7.0);              // --set wins over every preset
+  EXPECT_NE(r.run_id, spec::parse_cell_spec(base, "cell.toml").run_id);
+}
+
+TEST(CellSpecPresets, ErrorsInAPresetNameThePresetFile) {
+  const spec::SpecLayer bad{"[contact]\nk_n = -1.0\n", "presets/bad.toml"};
+  const spec::SpecLayer typo{"[geometry]\nsplit_radus = 6.0\n", "presets/typo.toml"};
+  const spec::SpecLayer syntax{"[geometry\n", "presets/syntax.toml"};
+  for (const auto& [layer, prefix] : {std::pair{bad, "presets/bad.toml:2:7: "}, std::pair{typo, "presets/typo.toml:2:1: "},
+                                      std::pair{syntax, "presets/syntax.toml:1:"}}) {
+    try {
+      spec::parse_cell_spec("", "cell.toml", {}, {layer});
+      ADD_FAILURE() << "no error for " << layer.name;
+    } catch (const spec::SpecError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dem
