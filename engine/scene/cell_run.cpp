@@ -165,35 +165,28 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     };
   };
 
-  // Transient: driven flow, discarded.
-  {
+  // One driven stage up to global step `end`, with progress, checkpoints and its timing.
+  auto driven_stage = [&](const char* name, long end) {
     const long from = sim->step();
-    StageProgress hook(progress, "transient", from, std::max(0L, transient_end - from));
+    StageProgress hook(progress, name, from, std::max(0L, end - from));
     if (progress) sim->add_observer(&hook, kProgressEvery);
     const auto t0 = Clock::now();
-    run_until(*sim, transient_end, hooks, state("transient"));
+    run_until(*sim, end, hooks, state(name));
     sim->clear_observers();
-    StageTiming t{"transient", sim->step() - from, seconds_since(t0), 0.0};
+    StageTiming t{name, sim->step() - from, seconds_since(t0), 0.0};
     t.particle_steps_per_s = t.wall_s > 0 ? static_cast<double>(t.steps) * sim->particles().size() / t.wall_s : 0.0;
     out.stages.push_back(t);
-  }
+  };
 
-  // Average.
+  // Transient: driven flow, discarded.
+  driven_stage("transient", transient_end);
+
+  // Average: the field (and snapshots) sample on global step numbers.
   if (hooks.resume && hooks.resume->stage == "average") field.restore(hooks.resume->field);
-  {
-    const long from = sim->step();
-    sim->add_observer(&field, sample_every);
-    SnapshotObserver snap(snapshot);
-    if (snapshot && c.snapshot_interval > 0.0) sim->add_observer(&snap, std::max(1L, c.steps(c.snapshot_interval)));
-    StageProgress hook(progress, "average", from, average_end - from);
-    if (progress) sim->add_observer(&hook, kProgressEvery);
-    const auto t0 = Clock::now();
-    run_until(*sim, average_end, hooks, state("average"));
-    sim->clear_observers();
-    StageTiming t{"average", sim->step() - from, seconds_since(t0), 0.0};
-    t.particle_steps_per_s = t.wall_s > 0 ? static_cast<double>(t.steps) * sim->particles().size() / t.wall_s : 0.0;
-    out.stages.push_back(t);
-  }
+  SnapshotObserver snap(snapshot);
+  sim->add_observer(&field, sample_every);
+  if (snapshot && c.snapshot_interval > 0.0) sim->add_observer(&snap, std::max(1L, c.steps(c.snapshot_interval)));
+  driven_stage("average", average_end);
   out.omega = field.result();
   out.neighbor_builds = sim->neighbor_builds();
   out.wall_s = seconds_since(t_all);

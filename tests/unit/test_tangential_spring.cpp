@@ -108,6 +108,14 @@ std::vector<Vec3> positions_by_id(const Simulation& sim) {
   return out;
 }
 
+// Largest distance between the same grain (by id) in two runs.
+double largest_difference(const Simulation& x, const Simulation& y) {
+  const auto a = positions_by_id(x), b = positions_by_id(y);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, norm(a[k] - b[k]));
+  return worst;
+}
+
 TEST(TangentialSpring, HistorySurvivesRebuildsAndReordering) {
   // Reference: a skin so wide the list is never rebuilt. Test: a skin of 1e-6 d rebuilds the list
   // every few steps and re-sorts the grains at every rebuild, which changes the summation order, so
@@ -125,9 +133,7 @@ TEST(TangentialSpring, HistorySurvivesRebuildsAndReordering) {
   test.run(2500);
   EXPECT_LT(ref.neighbor_builds(), 20);
   EXPECT_GT(test.neighbor_builds(), 1000);
-  const auto a = positions_by_id(ref), b = positions_by_id(test);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, norm(a[k] - b[k]));
+  const double worst = largest_difference(ref, test);
   std::printf("[measured] %ld rebuilds vs %ld; largest position difference %.3g d\n", test.neighbor_builds(),
               ref.neighbor_builds(), worst);
   EXPECT_LT(worst, 1e-9);
@@ -144,9 +150,7 @@ TEST(TangentialSpring, ReplacingTheGrainSetKeepsHistories) {
   reset.run(2500);
   reset.reset_particles(reset.particles());
   reset.run(2500);
-  const auto a = positions_by_id(ref), b = positions_by_id(reset);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, norm(a[k] - b[k]));
+  const double worst = largest_difference(ref, reset);
   std::printf("[measured] reset_particles midway: largest position difference %.3g d\n", worst);
   EXPECT_LT(worst, 1e-4);
 }
@@ -172,9 +176,7 @@ TEST(TangentialSpring, LosingHistoryWouldBeDetected) {
   lossy.run(2500);
   lossy.clear_contact_history();  // what a rebuild that lost the histories would do
   lossy.run(2500);
-  const auto a = positions_by_id(ref), b = positions_by_id(lossy);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, norm(a[k] - b[k]));
+  const double worst = largest_difference(ref, lossy);
   std::printf("[measured] history dropped once: largest position difference %.3g d\n", worst);
   EXPECT_GT(worst, 1e-7);
 }
