@@ -95,9 +95,7 @@ void Simulation::prepare(const std::vector<HistoryEntry>* history) {
   if (forces_->has_history() && !params_.walls.empty() && p_.wall_shear.empty())
     p_.enable_wall_history(walls::WallSet::slots);
   drive_.apply(p_, step_, params_.dt);
-  guard_.check_containment(p_, step_, params_.dt);  // before any grid sees a non-finite position
-  sort_by_cell();
-  neighbors_.build(p_);
+  relist();
   if (history) neighbors_.restore_history(p_, *history);
   contacts_.reset();
   forces_->compute(p_, neighbors_, 0.0, contacts_);  // dt = 0: prime forces without advancing history

@@ -2,13 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 
 #include "core/rng.hpp"
 #include "scene/bottom_layer.hpp"
 #include "scene/cell_run.hpp"
 #include "scene/packing.hpp"
 #include "support/assert_close.hpp"
+
+#include "support/same_bits.hpp"
 
 namespace dem {
 namespace {
@@ -100,9 +101,7 @@ TEST(RotatingBottom, ShallowPackTurnsWithTheDiskAndRestsOverTheRing) {
   EXPECT_LT(in.drive_torque_err, 0.5 * std::fabs(in.drive_torque));
 }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+using test::same_bits;
 
 scene::CellConfig tiny_cell(std::uint64_t seed) {
   scene::CellConfig c;

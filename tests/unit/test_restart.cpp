@@ -4,20 +4,18 @@
 
 #include <unistd.h>
 
-#include <cstring>
 
 #include <filesystem>
 
 #include "io/checkpoint.hpp"
 #include "scene/cell_run.hpp"
 
+#include "support/same_bits.hpp"
+
 namespace dem {
 namespace {
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using test::same_bits;
 
 scene::CellConfig small_driven_cell() {
   scene::CellConfig c;
