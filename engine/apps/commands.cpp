@@ -36,6 +36,21 @@ std::string utc_now() {
   return buf;
 }
 
+// The process's peak resident set (VmHWM in /proc/self/status), 0 where the system does not say.
+double peak_resident_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kib = 0.0;
+      status >> kib;
+      return kib * 1024.0;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return 0.0;
+}
+
 scene::ProgressFn progress_fn(Progress& progress) {
   return [&progress](const std::string& stage, long done, long total, const Simulation& sim) {
     const std::string note = stage == "settle" ? fmt::format("KE/grain {:.2e} m g d", sim.kinetic_energy_per_mobile()) : "";
@@ -150,11 +165,15 @@ int run_command(const RunArgs& a) {
 int bench_command(const BenchArgs& a) {
   const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides, a.presets);
   Progress progress(a.quiet);
-  Simulation sim = scene::build_cell(spec.config, nullptr, progress_fn(progress));
+  // The spec's start, as a run would have it: benchmarks of a given packing (bench/compare-lammps) set
+  // initial.source = "state" so that another code can be run on the very same grains.
+  const RunStart start = load_start(spec, a.packs_dir, progress_fn(progress));
+  Simulation sim = scene::start_cell(spec.config, start.start ? &*start.start : nullptr, nullptr, progress_fn(progress));
   progress.finish();
   sim.start_drive(spec.config.omega);
   sim.run(a.warmup);
   std::vector<double> walls;
+  const long builds_before = sim.neighbor_builds();
   for (int r = 0; r < a.repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(a.steps);
@@ -173,6 +192,13 @@ int bench_command(const BenchArgs& a) {
   j["wall_s"] = median;
   j["wall_s_all"] = walls;
   j["particle_steps_per_s"] = static_cast<double>(a.steps) * sim.particles().size() / median;
+  j["peak_rss_bytes"] = peak_resident_bytes();
+  // What a step works through (for the cost model in bench/README.md): listed pairs and grain-grain
+  // contacts at the end, list builds during the timed steps.
+  j["listed_pairs"] = sim.neighbors().size();
+  j["contacts"] = sim.last_contacts().contacts;
+  j["neighbor_builds"] = sim.neighbor_builds() - builds_before;
+  j["started_from"] = start.description;
   j["effects"] = sim.forces().describe() + (spec.config.omega != 0.0 ? ", rotating bottom" : "");
   j["code_revision"] = code_revision();
   j["spec"] = spec.source;

@@ -35,6 +35,7 @@ struct BenchArgs : SpecArgs {
   int repeats = 3;
   bool quiet = false;
   std::string record;  // write the result JSON here too (the measured speed `check` and `plan` use)
+  std::string packs_dir = "results/packs";  // initial.source = "pack": the pack cache
 };
 
 int run_command(const RunArgs& args);

@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--warmup", bench.warmup, "untimed driven steps first")->check(CLI::Range(0L, 1000000000L));
   bench_cmd->add_option("--repeats", bench.repeats, "repeats (the median is reported)")->check(CLI::Range(1, 1000));
   bench_cmd->add_flag("--quiet", bench.quiet, "no progress on stderr");
+  bench_cmd->add_option("--packs", bench.packs_dir, "pack cache for initial.source = \"pack\"");
   bench_cmd->add_option("--record", bench.record, "also write the result JSON to this file (make bench: build/measured-speed.json)");
 
   app::SpecArgs check;

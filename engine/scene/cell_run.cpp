@@ -94,6 +94,18 @@ Simulation build_cell(const CellConfig& c, SettleReport* settle_report, const Pr
   return sim;
 }
 
+Simulation start_cell(const CellConfig& c, const CellStart* start, SettleReport* settle_report,
+                      const ProgressFn& progress) {
+  if (!start) return build_cell(c, settle_report, progress);
+  Simulation sim = start->make(simulation_params(c));
+  SettleReport report = start->settled;
+  if (start->settle) report = settle_cell(sim, c, progress);
+  if (settle_report) *settle_report = report;
+  sim.stop_drive();
+  cut_at_fill_height(sim, c);
+  return sim;
+}
+
 void cut_at_fill_height(Simulation& sim, const CellConfig& c) {
   const auto& p = sim.particles();
   for (std::size_t i = p.n_frozen; i < p.size(); ++i)
@@ -159,15 +171,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     out.stages.push_back({"build+settle", 0, 0.0, 0.0});
   } else {
     const auto t_build = Clock::now();
-    if (start) {
-      sim.emplace(start->make(simulation_params(c)));
-      out.settle = start->settled;
-      if (start->settle) out.settle = settle_cell(*sim, c, progress);
-      sim->stop_drive();
-      cut_at_fill_height(*sim, c);
-    } else {
-      sim.emplace(build_cell(c, &out.settle, progress));
-    }
+    sim.emplace(start_cell(c, start, &out.settle, progress));
     const bool settled_here = !start || start->settle;
     out.stages.push_back({"build+settle", settled_here ? c.steps(out.settle.time) : 0, seconds_since(t_build), 0.0});
     out.packing = packing_stats(sim->particles(), c.outer_radius, 0.0);

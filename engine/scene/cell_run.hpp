@@ -68,6 +68,11 @@ struct CellStart {
 Simulation build_cell(const CellConfig& cfg, SettleReport* settle_report = nullptr, const ProgressFn& progress = {});
 SimulationParams simulation_params(const CellConfig& cfg);
 
+// The settled, trimmed, undriven cell a run begins with: built and settled here, or loaded from `start`
+// (settled if it asks for it, its drive stopped, cut at H).
+Simulation start_cell(const CellConfig& cfg, const CellStart* start, SettleReport* settle_report = nullptr,
+                      const ProgressFn& progress = {});
+
 // Cuts `sim` at the fill height; leaves it untouched (lists, bits) if no mobile centre is above.
 void cut_at_fill_height(Simulation& sim, const CellConfig& cfg);
 
