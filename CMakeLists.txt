@@ -11,6 +11,35 @@ endif()
 # no fused multiply-adds either (clang and GNU modes would contract and change the bits).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 add_compile_options(-ffp-contract=off)
+# Contacts are evaluated in batches (engine/core/lanes.hpp): 8 per instruction with AVX-512, 4 with
+# AVX2, 2 with the SSE2 every x86-64 has. The bits are the same either way (lane-wise IEEE arithmetic,
+# never fused: -ffp-contract=off), so "auto" builds for the widest the building machine can run. Set
+# sse2 (or avx2) to build for older CPUs. Only the physics library (and what tests or times its kernel)
+# is built with these flags; the rest, Eigen's fits included, stays at the x86-64 baseline.
+set(SHEAR3D_SIMD "auto" CACHE STRING "contact batches: auto, avx512, avx2 or sse2")
+set_property(CACHE SHEAR3D_SIMD PROPERTY STRINGS auto avx512 avx2 sse2)
+set(SHEAR3D_SIMD_FLAGS_avx512 -mavx512f -mavx512vl)
+set(SHEAR3D_SIMD_FLAGS_avx2 -mavx2)  # not -mfma
+set(SHEAR3D_SIMD_FLAGS_sse2 "")
+if(SHEAR3D_SIMD STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") && __builtin_cpu_supports(\"avx512vl\") ? 0 : 1; }"
+                        SHEAR3D_CPU_HAS_AVX512)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" SHEAR3D_CPU_HAS_AVX2)
+  if(SHEAR3D_CPU_HAS_AVX512)
+    set(SHEAR3D_SIMD_RESOLVED avx512)
+  elseif(SHEAR3D_CPU_HAS_AVX2)
+    set(SHEAR3D_SIMD_RESOLVED avx2)
+  else()
+    set(SHEAR3D_SIMD_RESOLVED sse2)
+  endif()
+elseif(SHEAR3D_SIMD MATCHES "^(avx512|avx2|sse2)$")
+  set(SHEAR3D_SIMD_RESOLVED ${SHEAR3D_SIMD})
+else()
+  message(FATAL_ERROR "SHEAR3D_SIMD must be auto, avx512, avx2 or sse2 (got '${SHEAR3D_SIMD}')")
+endif()
+set(SHEAR3D_SIMD_FLAGS ${SHEAR3D_SIMD_FLAGS_${SHEAR3D_SIMD_RESOLVED}})
+message(STATUS "shear3d contact batches: ${SHEAR3D_SIMD_RESOLVED}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 

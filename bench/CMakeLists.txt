@@ -2,3 +2,7 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_force_compositions micro/force_compositions.cpp)
 target_link_libraries(bench_force_compositions PRIVATE shear3d_physics benchmark::benchmark)
+target_compile_options(bench_force_compositions PRIVATE ${SHEAR3D_SIMD_FLAGS})
+add_executable(bench_kernel_passes micro/kernel_passes.cpp)
+target_link_libraries(bench_kernel_passes PRIVATE shear3d_physics benchmark::benchmark)
+target_compile_options(bench_kernel_passes PRIVATE ${SHEAR3D_SIMD_FLAGS})

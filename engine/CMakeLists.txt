@@ -23,7 +23,8 @@ add_library(shear3d_physics STATIC
   scene/cell_run.cpp
 )
 target_include_directories(shear3d_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(shear3d_physics PRIVATE -Wall -Wextra -Wpedantic)
+# -fno-math-errno: sqrt without the errno branch, so batched square roots vectorise (values unchanged).
+target_compile_options(shear3d_physics PUBLIC -fno-math-errno -Wno-psabi PRIVATE ${SHEAR3D_SIMD_FLAGS} -Wall -Wextra -Wpedantic)
 
 # I/O: HDF5 run files and H5MD snapshots, and LAMMPS data files (text). The only code that includes
 # hdf5.h: HDF5 is PRIVATE, so its include directories do not reach users of the io headers.

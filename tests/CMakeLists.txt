@@ -16,6 +16,14 @@ shear3d_add_test(test_hertz_collision physics SOURCES physics/test_hertz_collisi
 shear3d_add_test(test_restitution physics SOURCES physics/test_restitution.cpp)
 shear3d_add_test(test_sliding_friction physics SOURCES physics/test_sliding_friction.cpp)
 shear3d_add_test(test_tangential_spring unit SOURCES unit/test_tangential_spring.cpp)
+# The batched kernel as the engine builds it, and with the narrower batches of builds for older CPUs.
+shear3d_add_test(test_pair_kernel unit SOURCES unit/test_pair_kernel.cpp)
+target_compile_options(test_pair_kernel PRIVATE ${SHEAR3D_SIMD_FLAGS})
+shear3d_add_test(test_pair_kernel_sse2 unit SOURCES unit/test_pair_kernel.cpp)
+if(SHEAR3D_SIMD_RESOLVED STREQUAL "avx512")
+  shear3d_add_test(test_pair_kernel_avx2 unit SOURCES unit/test_pair_kernel.cpp)
+  target_compile_options(test_pair_kernel_avx2 PRIVATE ${SHEAR3D_SIMD_FLAGS_avx2})
+endif()
 shear3d_add_test(test_neighbor_list unit SOURCES unit/test_neighbor_list.cpp)
 shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp)
 

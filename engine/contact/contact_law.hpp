@@ -1,6 +1,7 @@
 // A contact law composed at compile time from one normal law, one normal damping and one tangential
 // law. The step loop is instantiated once per composition, so an effect a scene does not name is
-// absent from the machine code (no damping multiply, no history, no torque).
+// absent from the machine code (no damping multiply, no history, no torque). Each law is written once,
+// for T = double (one contact) and T = Lanes (a batch of contacts, core/lanes.hpp).
 #pragma once
 
 #include "contact/normal_damping.hpp"
@@ -22,12 +23,13 @@ struct ContactLaw {
   Tangential tangential;
 
   // Force on i for the contact `k`. `shear` is the contact's Delta s_t (untouched without friction).
-  ContactForce evaluate(const PairKinematics& k, Vec3& shear, double dt) const {
-    const double scale = normal.scale(k.overlap, k.diameter);
-    double fn = normal.k_n * k.overlap;
+  template <class T>
+  [[gnu::always_inline]] ContactForce<T> evaluate(const PairKinematics<T>& k, Vec3T<T>& shear, double dt) const {
+    const T scale = normal.scale(k.overlap_ratio);
+    T fn = normal.k_n * k.overlap;
     if constexpr (Damping::active) fn -= damping.force(k.m_eff, k.v_n);
     fn *= scale;
-    ContactForce out{fn * k.n, {}};
+    ContactForce<T> out{fn * k.n, {}};
     if constexpr (Tangential::active) {
       out.tangential = tangential.evaluate(k, scale, fn, shear, dt);
       out.force += out.tangential;

@@ -8,13 +8,13 @@ struct ViscousNormalDamping {
   static constexpr const char* name = "viscous";
   static constexpr bool active = true;
   double gamma_n;
-  double force(double m_eff, double v_n) const { return gamma_n * m_eff * v_n; }
+  template <class T>
+  T force(const T& m_eff, const T& v_n) const { return gamma_n * m_eff * v_n; }
 };
 
 struct NoNormalDamping {
   static constexpr const char* name = "none";
   static constexpr bool active = false;
-  double force(double, double) const { return 0.0; }
 };
 
 }  // namespace dem::contact

@@ -3,21 +3,23 @@
 //   F_n = f(delta/d) (k_n delta n - gamma_n m_eff v_n),  f = sqrt(delta/d) (Hertz) or 1 (Hooke).
 #pragma once
 
-#include <cmath>
+#include "core/lanes.hpp"
 
 namespace dem::contact {
 
 struct HertzNormal {
   static constexpr const char* name = "hertz";
   double k_n;
-  // The factor shared by the elastic, damping and tangential terms.
-  double scale(double overlap, double diameter) const { return std::sqrt(overlap / diameter); }
+  // The factor shared by the elastic, damping and tangential terms, of delta/d.
+  template <class T>
+  T scale(const T& overlap_ratio) const { return sqrt_of(overlap_ratio); }
 };
 
 struct HookeNormal {
   static constexpr const char* name = "hooke";
   double k_n;
-  double scale(double, double) const { return 1.0; }
+  template <class T>
+  T scale(const T&) const { return constant<T>(1.0); }
 };
 
 }  // namespace dem::contact

@@ -30,28 +30,29 @@ struct CoulombSpring {
   double mu;
 
   // Updates `shear` (Delta s_t) and returns F_t on i. `scale` is the normal law's f(delta/d) and
-  // `fn` the magnitude of the normal force.
-  Vec3 evaluate(const PairKinematics& k, double scale, double fn, Vec3& shear, double dt) const {
-    // 1. keep Delta s_t in the tangent plane, preserving its length
-    const double s2 = norm2(shear);
-    if (s2 > 0.0) {
-      shear -= dot(shear, k.n) * k.n;
-      const double p2 = norm2(shear);
-      if (p2 > 0.0) shear *= std::sqrt(s2 / p2);
-    }
+  // `fn` the magnitude of the normal force. Branch-free (select), so that a batch of contacts takes
+  // one path; for one contact the result is that of the branches written out.
+  template <class T>
+  [[gnu::always_inline]] Vec3T<T> evaluate(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& shear,
+                                           double dt) const {
+    // 1. keep Delta s_t in the tangent plane, preserving its length (a zero history stays zero)
+    const T s2 = norm2(shear);
+    shear -= dot(shear, k.n) * k.n;
+    const T p2 = norm2(shear);
+    shear *= select(p2 > 0.0, sqrt_of(s2 / p2), constant<T>(1.0));
     // 2. accumulate the tangential displacement
-    shear += k.v_t * dt;
+    shear += k.v_t * constant<T>(dt);
     // 3. trial force
-    Vec3 damping{};
+    Vec3T<T> damping{};
     if constexpr (Damped) damping = (gamma_t * k.m_eff) * k.v_t;
-    Vec3 ft = -scale * (k_t * shear + damping);
-    // 4. Coulomb cap
-    const double ft2 = norm2(ft);
-    const double cap = mu * std::fabs(fn);
-    if (ft2 > cap * cap) {
-      ft *= cap / std::sqrt(ft2);
-      shear = (-1.0 / k_t) * ((1.0 / scale) * ft + damping);
-    }
+    Vec3T<T> ft = -scale * (k_t * shear + damping);
+    // 4. Coulomb cap: the grains slip; Delta s_t becomes the elastic displacement of the capped force
+    const T ft2 = norm2(ft);
+    const T cap = mu * abs_of(fn);
+    const auto slips = ft2 > cap * cap;
+    ft *= select(slips, cap / sqrt_of(ft2), constant<T>(1.0));
+    const Vec3T<T> slipped = (-1.0 / k_t) * ((1.0 / scale) * ft + damping);
+    shear = {select(slips, slipped.x, shear.x), select(slips, slipped.y, shear.y), select(slips, slipped.z, shear.z)};
     return ft;
   }
 };

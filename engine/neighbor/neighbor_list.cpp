@@ -1,6 +1,7 @@
 #include "neighbor/neighbor_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace dem {
@@ -62,7 +63,19 @@ void NeighborList::build(const ParticleStore& p) {
   }
   if (with_history_) shear_.assign(first_.size(), Vec3{});
   x_at_build_ = p.x;
+  index_first();
   ++builds_;
+}
+
+namespace {
+std::atomic<std::uint64_t> list_generations{0};
+}
+
+void NeighborList::index_first() {
+  generation_ = ++list_generations;
+  offsets_.assign(x_at_build_.size() + 1, 0);
+  for (const std::uint32_t a : first_) ++offsets_[a + 1];
+  for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) offsets_[i + 1] += offsets_[i];
 }
 
 void NeighborList::restore(NeighborListState s) {
@@ -74,12 +87,19 @@ void NeighborList::restore(NeighborListState s) {
   shear_ = std::move(s.shear);
   x_at_build_ = std::move(s.x_at_build);
   builds_ = s.builds;
+  for (std::size_t k = 0; k < first_.size(); ++k)
+    if (first_[k] >= x_at_build_.size() || (k > 0 && first_[k] < first_[k - 1]))
+      throw std::invalid_argument("NeighborList::restore: pairs not sorted by a first grain of this store");
+  index_first();
 }
 
 bool NeighborList::needs_rebuild(const ParticleStore& p) const {
   if (x_at_build_.size() != p.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < p.size(); ++i)
+  // Resting bottom grains never move: only the disk's and the mobile grains are checked.
+  for (std::size_t i = 0; i < p.n_frozen; ++i)
+    if (p.family[i] == Family::frozen_rotating && norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
+  for (std::size_t i = p.n_frozen; i < p.size(); ++i)
     if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
   return false;
 }

@@ -43,12 +43,18 @@ class NeighborList {
   std::size_t size() const { return first_.size(); }
   const std::vector<std::uint32_t>& first() const { return first_; }
   const std::vector<std::uint32_t>& second() const { return second_; }
+  // The pairs whose first grain is i are [offsets()[i], offsets()[i + 1]) (pairs are sorted by first):
+  // the force loop visits one grain's pairs together and keeps its force in registers.
+  const std::vector<std::uint32_t>& offsets() const { return offsets_; }
   std::vector<Vec3>& shear() { return shear_; }
   const std::vector<Vec3>& shear() const { return shear_; }
   bool with_history() const { return with_history_; }
   double skin() const { return skin_; }
   const CellGrid& grid() const { return grid_; }
   long builds() const { return builds_; }
+  // Unique in the process for each build or restore of any list: caches of what depends on the list
+  // (the force field's wall candidates) compare it to know they are stale.
+  std::uint64_t generation() const { return generation_; }
 
   NeighborListState state() const { return {first_, second_, shear_, x_at_build_, builds_}; }
   // Takes a state captured from a list with the same skin and history setting.
@@ -57,11 +63,14 @@ class NeighborList {
  private:
   double skin_;
   bool with_history_;
-  std::vector<std::uint32_t> first_, second_;
+  void index_first();  // offsets_ from first_ (n grains = x_at_build_.size())
+
+  std::vector<std::uint32_t> first_, second_, offsets_;
   std::vector<Vec3> shear_;
   std::vector<Vec3> x_at_build_;
   CellGrid grid_;
   long builds_ = 0;
+  std::uint64_t generation_ = 0;
 };
 
 inline std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {

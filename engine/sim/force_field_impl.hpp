@@ -1,11 +1,13 @@
-// The step's force loop for one ContactLaw composition: grain pairs from the Verlet list, then each
-// wall, then gravity. Everything a composition leaves out is removed at compile time.
+// The step's force loop for one ContactLaw composition: gravity, grain pairs from the Verlet list (in
+// batches, sim/pair_kernel.hpp), then each wall. Everything a composition leaves out is removed at compile time.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "contact/contact_law.hpp"
 #include "sim/force_field.hpp"
+#include "sim/pair_kernel.hpp"
 
 namespace dem {
 
@@ -30,81 +32,48 @@ class ForceFieldImpl final : public ForceField {
 
   void compute(ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats) const override {
     const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i) p.f[i] = p.t[i] = Vec3{};
-    pair_forces(p, nl, dt, stats);
+    // Forces start from gravity on the mobile grains (the same pass that clears them), from zero elsewhere.
+    const bool weighed = norm2(gravity_) > 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      p.f[i] = weighed && i >= p.n_frozen ? p.mass[i] * gravity_ : Vec3{};
+      p.t[i] = Vec3{};
+    }
+    pair_forces<Lanes>(pair_law_, p, nl, dt, stats, scratch_);
+    if (!walls_.empty() && (nl.generation() != candidates_of_ || candidates_size_ != n)) find_wall_candidates(p, nl);
     if (walls_.cylinder) wall_forces(p, *walls_.cylinder, walls::WallSet::cylinder_slot, dt, stats);
     if (walls_.floor) wall_forces(p, *walls_.floor, walls::WallSet::floor_slot, dt, stats);
-    if (norm2(gravity_) > 0.0)
-      for (std::size_t i = p.n_frozen; i < n; ++i) p.f[i] += p.mass[i] * gravity_;
   }
 
  private:
-  void pair_forces(ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats) const {
-    const auto& first = nl.first();
-    const auto& second = nl.second();
-    Vec3 no_history{};
-    ContactStats local;  // kept in registers: stats may alias nothing in the loop
-    const std::size_t n_pairs = nl.size();
-    for (std::size_t k = 0; k < n_pairs; ++k) {
-      const std::uint32_t a = first[k], b = second[k];
-      const Vec3 dx = p.x[a] - p.x[b];
-      const double r2 = norm2(dx);
-      const double reach = p.radius[a] + p.radius[b];
-      if (r2 >= reach * reach) {
-        if constexpr (Law::has_history) {  // separated: the contact is over
-          Vec3& s = nl.shear()[k];
-          if (s.x != 0.0 || s.y != 0.0 || s.z != 0.0) s = Vec3{};
-        }
-        continue;
+  // The mobile grains that may touch each wall before the list is next rebuilt. Until then no grain
+  // moves more than skin/2 from where it was at the build, and the current positions are within skin/2
+  // of those, so a margin of one skin is safe. Others cannot touch: their wall history is zero (as
+  // evaluating them would make it).
+  void find_wall_candidates(ParticleStore& p, const NeighborList& nl) const {
+    auto collect = [&](const auto& wall, int slot) {
+      auto& list = wall_candidates_[static_cast<std::size_t>(slot)];
+      list.clear();
+      for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
+        if (wall.may_touch(p.x[i], p.radius[i], nl.skin())) list.push_back(static_cast<std::uint32_t>(i));
+        else if constexpr (Law::has_history) p.wall_shear[static_cast<std::size_t>(slot)][i] = Vec3{};
       }
-      const double r = std::sqrt(r2);
-      contact::PairKinematics kin;
-      kin.n = dx * (1.0 / r);
-      kin.overlap = reach - r;
-      kin.diameter = reach;  // mean diameter (d_i + d_j) / 2
-      kin.m_eff = 1.0 / (p.inv_mass[a] + p.inv_mass[b]);  // = m_mobile against a frozen grain
-      const Vec3 v_rel = p.v[a] - p.v[b];
-      kin.v_n = dot(v_rel, kin.n);
-      // Lever arms to the contact point, taken on the plane where the two spheres intersect:
-      // a_a = (r^2 + R_a^2 - R_b^2) / 2r, a_a + a_b = r, so the pair exerts no net torque and total
-      // angular momentum is conserved exactly.
-      double arm_a = 0.0, arm_b = 0.0;
-      if constexpr (Law::tangential_type::active) {
-        const double ra = p.radius[a], rb = p.radius[b];
-        arm_a = 0.5 * (r + (ra * ra - rb * rb) / r);
-        arm_b = r - arm_a;
-        const Vec3 spin = arm_a * p.w[a] + arm_b * p.w[b];
-        kin.v_t = v_rel - kin.v_n * kin.n - cross(spin, kin.n);
-      }
-      Vec3& shear = [&]() -> Vec3& {
-        if constexpr (Law::has_history) return nl.shear()[k];
-        else return no_history;
-      }();
-      const contact::ContactForce cf = pair_law_.evaluate(kin, shear, dt);
-      p.f[a] += cf.force;
-      p.f[b] -= cf.force;
-      if constexpr (Law::tangential_type::active) {
-        // Torque of F_t applied at the contact point: -a_a n x F_t on a, -a_b n x F_t on b.
-        const Vec3 nxf = cross(kin.n, cf.tangential);
-        p.t[a] -= arm_a * nxf;
-        p.t[b] -= arm_b * nxf;
-      }
-      local.note(kin.overlap / kin.diameter, a, b, -1);
-      ++local.contacts;
-    }
-    stats.merge(local);
+    };
+    if (walls_.cylinder) collect(*walls_.cylinder, walls::WallSet::cylinder_slot);
+    if (walls_.floor) collect(*walls_.floor, walls::WallSet::floor_slot);
+    candidates_of_ = nl.generation();
+    candidates_size_ = p.size();
   }
 
   template <class Wall>
   void wall_forces(ParticleStore& p, const Wall& wall, int slot, double dt, ContactStats& stats) const {
     Vec3 no_history{};
-    for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
-      contact::PairKinematics kin;
+    for (const std::uint32_t i : wall_candidates_[static_cast<std::size_t>(slot)]) {
+      contact::PairKinematics<double> kin;
       if (!wall.touches(p.x[i], p.radius[i], kin.n, kin.overlap)) {
         if constexpr (Law::has_history) p.wall_shear[static_cast<std::size_t>(slot)][i] = Vec3{};
         continue;
       }
-      kin.diameter = 2.0 * p.radius[i];  // wall radius -> infinity: d = d_i
+      kin.overlap_ratio = kin.overlap / (2.0 * p.radius[i]);  // wall radius -> infinity: d = d_i
       kin.m_eff = p.mass[i];             // wall mass -> infinity: m_eff = m_i
       kin.v_n = dot(p.v[i], kin.n);
       // The contact point lies on the wall surface, at R_i - delta from the centre.
@@ -115,15 +84,21 @@ class ForceFieldImpl final : public ForceField {
         if constexpr (Law::has_history) return p.wall_shear[static_cast<std::size_t>(slot)][i];
         else return no_history;
       }();
-      const contact::ContactForce cf = wall_law_.evaluate(kin, shear, dt);
+      const contact::ContactForce<double> cf = wall_law_.evaluate(kin, shear, dt);
       p.f[i] += cf.force;
       if constexpr (Law::tangential_type::active) p.t[i] -= arm * cross(kin.n, cf.tangential);
       (void)arm;
-      stats.note(kin.overlap / kin.diameter, static_cast<std::uint32_t>(i), 0, slot);
+      stats.note(kin.overlap_ratio, i, 0, slot);
     }
   }
 
   Law pair_law_, wall_law_;
+  // Scratch and caches of the step loop (one simulation per force field): the step's contacts, and the
+  // wall candidates of the list generation candidates_of_.
+  mutable ContactScratch scratch_;
+  mutable std::vector<std::uint32_t> wall_candidates_[walls::WallSet::slots];
+  mutable std::uint64_t candidates_of_ = 0;
+  mutable std::size_t candidates_size_ = 0;
   walls::WallSet walls_;
   Vec3 gravity_;
 };

@@ -22,6 +22,13 @@ struct CylinderWall {
     n = {-x.x / rho, -x.y / rho, 0.0};
     return true;
   }
+
+  // False only if a grain at `x` cannot touch the wall before it has moved `margin` (the force loop
+  // evaluates only the grains that may touch until the next list build).
+  bool may_touch(const Vec3& x, double r, double margin) const {
+    const double inner = radius - r - margin;
+    return inner <= 0.0 || x.x * x.x + x.y * x.y > inner * inner;
+  }
 };
 
 }  // namespace dem::walls

@@ -15,6 +15,9 @@ struct PlaneWall {
     n = {0.0, 0.0, 1.0};
     return true;
   }
+
+  // False only if a grain at `x` cannot touch the plane before it has moved `margin`.
+  bool may_touch(const Vec3& x, double r, double margin) const { return x.z - z0 < r + margin; }
 };
 
 }  // namespace dem::walls

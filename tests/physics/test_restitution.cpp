@@ -67,17 +67,33 @@ double engine_frozen_restitution(double v0, double dt) {
   return -sim.particles().v[1].x / v0;
 }
 
-// A grain thrown radially at the cylinder wall (the wall law: m_eff = m_i, d = d_i).
-double engine_wall_restitution(double v0, double dt) {
+// A grain thrown radially at the cylinder wall (the wall law: m_eff = m_i, d = d_i), starting `gap` from
+// it. Starting several skins away, the grain is not among the wall's candidates when the run starts
+// and must become one at a list rebuild on its way.
+double engine_wall_restitution(double v0, double dt, double gap = 1e-3) {
   ParticleStore p;
   const double radius = 5.0;
-  p.add({radius - 0.5 - 1e-3, 0, 0}, {v0, 0, 0}, 1.0, Family::mobile, 0);
+  p.add({radius - 0.5 - gap, 0, 0}, {v0, 0, 0}, 1.0, Family::mobile, 0);
   SimulationParams sp = test::free_space(dt);
   sp.contact = test::frictionless(50.0);
   sp.walls.cylinder = walls::CylinderWall{radius};
   Simulation sim(std::move(p), sp);
-  sim.run(static_cast<long>(0.2 / dt));
+  sim.run(static_cast<long>((0.2 + gap / v0) / dt));
+  EXPECT_LT(sim.particles().x[0].x, radius - 0.5);  // it came back
   return -sim.particles().v[0].x / v0;
+}
+
+// The same against the floor, thrown down from `gap` above it.
+double engine_floor_restitution(double v0, double dt, double gap) {
+  ParticleStore p;
+  p.add({0, 0, 0.5 + gap}, {0, 0, -v0}, 1.0, Family::mobile, 0);
+  SimulationParams sp = test::free_space(dt);
+  sp.contact = test::frictionless(50.0);
+  sp.walls.floor = walls::PlaneWall{0.0};
+  Simulation sim(std::move(p), sp);
+  sim.run(static_cast<long>((0.2 + gap / v0) / dt));
+  EXPECT_GT(sim.particles().x[0].z, 0.5);
+  return sim.particles().v[0].z / v0;
 }
 
 TEST(Restitution, GrainPairMatchesIndependentOdeIntegration) {
@@ -110,6 +126,17 @@ TEST(Restitution, GrainOnWallMatchesIndependentOdeIntegration) {
     const double measured = engine_wall_restitution(v0, 1e-4);
     test::report(("wall restitution, v0=" + std::to_string(v0)).c_str(), measured, expected);
     EXPECT_CLOSE_REL(measured, expected, 0.005);
+  }
+}
+
+// The force loop evaluates a wall only for the grains that may touch it before the next list build
+// (sim/force_field_impl.hpp): a grain thrown from 3 d (15 skins) away must still bounce as from nearby.
+TEST(Restitution, GrainThrownFromAfarBouncesOffWallAndFloorAlike) {
+  const contact::ContactParams c;
+  for (double v0 : {0.3, 2.0}) {
+    const double expected = reference_restitution(v0, 1.0, 1.0, c.k_n, 50.0);
+    EXPECT_CLOSE_REL(engine_wall_restitution(v0, 1e-4, 3.0), expected, 0.005);
+    EXPECT_CLOSE_REL(engine_floor_restitution(v0, 1e-4, 3.0), expected, 0.005);
   }
 }
 

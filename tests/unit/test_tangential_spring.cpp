@@ -22,8 +22,8 @@ Law paper_law() {
   return Law{{c.k_n}, {c.gamma_n}, {c.k_t, 0.0, c.mu}};
 }
 
-contact::PairKinematics resting_contact(double overlap, Vec3 v_t) {
-  return {{0, 0, 1}, overlap, 1.0, 0.5, 0.0, v_t};
+contact::PairKinematics<double> resting_contact(double overlap, Vec3 v_t) {
+  return {{0, 0, 1}, overlap, overlap / 1.0, 0.5, 0.0, v_t};  // d = 1
 }
 
 TEST(TangentialSpring, BelowCoulombLimitIsLinearInAccumulatedDisplacement) {
@@ -32,7 +32,7 @@ TEST(TangentialSpring, BelowCoulombLimitIsLinearInAccumulatedDisplacement) {
   const double overlap = 1e-3, dt = 1e-4;
   const Vec3 v_t{1e-3, 2e-3, 0};
   Vec3 shear{};
-  contact::ContactForce f{};
+  contact::ContactForce<double> f{};
   const int steps = 50;
   for (int k = 0; k < steps; ++k) f = law.evaluate(resting_contact(overlap, v_t), shear, dt);
   const double scale = std::sqrt(overlap);
@@ -50,7 +50,7 @@ TEST(TangentialSpring, CoulombCapHoldsAndHistoryIsElasticPart) {
   const double overlap = 1e-3;
   Vec3 shear{};
   const Vec3 v_t{1.0, 0, 0};
-  contact::ContactForce f{};
+  contact::ContactForce<double> f{};
   for (int k = 0; k < 100; ++k) f = law.evaluate(resting_contact(overlap, v_t), shear, 1e-4);
   const double fn = std::sqrt(overlap) * law.normal.k_n * overlap;
   EXPECT_CLOSE_REL(norm(f.tangential), law.tangential.mu * fn, 1e-12);

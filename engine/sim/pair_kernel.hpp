@@ -1,0 +1,194 @@
+// Grain-grain contact forces of one ContactLaw composition, in two passes over the Verlet list:
+//   1. find the pairs in contact, and end the tangential history of pairs that separated;
+//   2. evaluate the contacts in batches (T = Lanes: kLanes contacts per batch, core/lanes.hpp): gather
+//      both grains' state into lanes, run the law once for the batch, then scatter forces, torques and
+//      histories lane by lane in list order.
+// Forces are summed in list order and every lane computes with the same IEEE operations as a single
+// contact, so T = double (one contact at a time) gives the same bits; tests check it.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "core/lanes.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "particles/particle_store.hpp"
+#include "sim/contact_stats.hpp"
+
+namespace dem {
+
+// Scratch of a step, reused: list index and first grain of each contact, and which listed pairs
+// touched at the last evaluation (for the list generation `touched_of`).
+struct ContactScratch {
+  std::vector<std::uint32_t> pair, first;
+  std::vector<std::uint8_t> touched;
+  std::uint64_t touched_of = 0;
+};
+
+namespace lanes {
+template <class T>
+inline constexpr int count = std::is_same_v<T, double> ? 1 : kLanes;
+template <class T>
+[[gnu::always_inline]] inline void set(T& v, int j, double value) {
+  if constexpr (std::is_same_v<T, double>) v = value, (void)j;
+  else v[j] = value;
+}
+template <class T>
+[[gnu::always_inline]] inline double get(const T& v, int j) {
+  if constexpr (std::is_same_v<T, double>) return (void)j, v;
+  else return v[j];
+}
+template <class T>
+[[gnu::always_inline]] inline void set(Vec3T<T>& v, int j, const Vec3& value) {
+  set(v.x, j, value.x);
+  set(v.y, j, value.y);
+  set(v.z, j, value.z);
+}
+template <class T>
+[[gnu::always_inline]] inline Vec3 get(const Vec3T<T>& v, int j) {
+  return {get(v.x, j), get(v.y, j), get(v.z, j)};
+}
+}  // namespace lanes
+
+// Pass 1: the pairs of `nl` in contact, in list order.
+template <bool WithHistory>
+std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScratch& out) {
+  const std::uint32_t* __restrict offsets = nl.offsets().data();
+  const std::uint32_t* __restrict second = nl.second().data();
+  const Vec3* __restrict x = p.x.data();
+  const double* __restrict radius = p.radius.data();
+  Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
+  out.pair.resize(nl.size());
+  out.first.resize(nl.size());
+  if (out.touched_of != nl.generation() || out.touched.size() != nl.size()) {
+    out.touched.assign(nl.size(), 1);  // a new list: any pair may hold a history
+    out.touched_of = nl.generation();
+  }
+  std::uint8_t* __restrict touched_before = out.touched.data();
+  std::uint32_t* __restrict pair = out.pair.data();
+  std::uint32_t* __restrict first = out.first.data();
+  std::size_t n = 0;
+  const std::size_t n_first = nl.offsets().empty() ? 0 : nl.offsets().size() - 1;
+  for (std::size_t a = 0; a < n_first; ++a) {
+    const Vec3 xa = x[a];
+    const double ra = radius[a];
+    for (std::uint32_t k = offsets[a]; k < offsets[a + 1]; ++k) {
+      const double reach = ra + radius[second[k]];
+      const bool touching = norm2(xa - x[second[k]]) < reach * reach;
+      // Half the listed pairs touch, at random: no branch on it to mispredict. The entry is written
+      // always and kept only if touching. A history is zeroed when its pair separates (rare, so that
+      // branch is predictable), and only then is the history touched in memory.
+      pair[n] = k;
+      first[n] = static_cast<std::uint32_t>(a);
+      n += touching ? 1 : 0;
+      if constexpr (WithHistory)
+        if (touched_before[k] > static_cast<std::uint8_t>(touching)) history[k] = Vec3{};  // one branch, not two
+      touched_before[k] = touching;
+    }
+  }
+  return n;
+}
+
+// Pass 2 for the contacts pass 1 found. Torques only with a tangential law, histories only with one.
+template <class T, class Law>
+void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
+                    std::size_t n_contacts, double dt, ContactStats& stats) {
+  constexpr int W = lanes::count<T>;
+  constexpr bool kTangential = Law::tangential_type::active;
+  const std::uint32_t* __restrict second = nl.second().data();
+  Vec3* __restrict history = Law::has_history ? nl.shear().data() : nullptr;
+  const Vec3* __restrict x = p.x.data();
+  const Vec3* __restrict v = p.v.data();
+  const Vec3* __restrict w = p.w.data();
+  const double* __restrict radius = p.radius.data();
+  const double* __restrict inv_mass = p.inv_mass.data();
+  Vec3* __restrict f = p.f.data();
+  Vec3* __restrict t = p.t.data();
+  ContactStats local;  // kept in registers: stats may alias nothing in the loop
+  for (std::size_t c0 = 0; c0 < n_contacts; c0 += W) {
+    const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
+    std::uint32_t ka[W], ia[W], ib[W];
+    Vec3T<T> xa, xb, va, vb, wa, wb, shear;
+    T ra, rb, inv_ma, inv_mb;
+    for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
+      const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
+      ka[j] = contacts.pair[c];
+      ia[j] = contacts.first[c];
+      ib[j] = second[ka[j]];
+      lanes::set(xa, j, x[ia[j]]);
+      lanes::set(xb, j, x[ib[j]]);
+      lanes::set(va, j, v[ia[j]]);
+      lanes::set(vb, j, v[ib[j]]);
+      lanes::set(ra, j, radius[ia[j]]);
+      lanes::set(rb, j, radius[ib[j]]);
+      lanes::set(inv_ma, j, inv_mass[ia[j]]);
+      lanes::set(inv_mb, j, inv_mass[ib[j]]);
+      if constexpr (kTangential) {
+        lanes::set(wa, j, w[ia[j]]);
+        lanes::set(wb, j, w[ib[j]]);
+      }
+      if constexpr (Law::has_history) lanes::set(shear, j, history[ka[j]]);
+    }
+    const Vec3T<T> dx = xa - xb;
+    const T r = sqrt_of(norm2(dx));
+    const T reach = ra + rb;  // the mean diameter (d_a + d_b) / 2
+    contact::PairKinematics<T> kin;
+    const T inv_r = 1.0 / r;
+    kin.n = dx * inv_r;
+    kin.overlap = reach - r;
+    kin.overlap_ratio = kin.overlap / reach;
+    kin.m_eff = 1.0 / (inv_ma + inv_mb);  // = m_mobile against a frozen grain
+    const Vec3T<T> v_rel = va - vb;
+    kin.v_n = dot(v_rel, kin.n);
+    // Lever arms to the contact point, taken on the plane where the two spheres intersect:
+    // a_a = (r^2 + R_a^2 - R_b^2) / 2r, a_a + a_b = r, so the pair exerts no net torque and total
+    // angular momentum is conserved exactly.
+    T arm_a{}, arm_b{};
+    if constexpr (kTangential) {
+      arm_a = 0.5 * (r + (ra * ra - rb * rb) * inv_r);
+      arm_b = r - arm_a;
+      const Vec3T<T> spin = arm_a * wa + arm_b * wb;
+      kin.v_t = v_rel - kin.v_n * kin.n - cross(spin, kin.n);
+    }
+    const contact::ContactForce<T> cf = law.evaluate(kin, shear, dt);
+    // Torque of F_t applied at the contact point: -a_a n x F_t on a, -a_b n x F_t on b.
+    Vec3T<T> torque_a, torque_b;
+    if constexpr (kTangential) {
+      const Vec3T<T> nxf = cross(kin.n, cf.tangential);
+      torque_a = arm_a * nxf;
+      torque_b = arm_b * nxf;
+    }
+    auto apply = [&](int j) __attribute__((always_inline)) {
+      const Vec3 force = lanes::get(cf.force, j);
+      f[ia[j]] += force;
+      f[ib[j]] -= force;
+      if constexpr (kTangential) {
+        t[ia[j]] -= lanes::get(torque_a, j);
+        t[ib[j]] -= lanes::get(torque_b, j);
+      }
+      if constexpr (Law::has_history) history[ka[j]] = lanes::get(shear, j);
+      local.note(lanes::get(kin.overlap_ratio, j), ia[j], ib[j], -1);
+    };
+    if (live == W) {
+#pragma GCC unroll 8
+      for (int j = 0; j < W; ++j) apply(j);
+    } else {
+      for (int j = 0; j < live; ++j) apply(j);
+    }
+  }
+  local.contacts = static_cast<long>(n_contacts);
+  stats.merge(local);
+}
+
+// Both passes: T = Lanes in the step loop, T = double as the one-contact reference.
+template <class T, class Law>
+void pair_forces(const Law& law, ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats,
+                 ContactScratch& scratch) {
+  const std::size_t n = find_contacts<Law::has_history>(p, nl, scratch);
+  contact_forces<T>(law, p, nl, scratch, n, dt, stats);
+}
+
+}  // namespace dem

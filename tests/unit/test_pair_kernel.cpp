@@ -1,0 +1,159 @@
+// The batched contact kernel (sim/pair_kernel.hpp) against the same law evaluated one contact at a
+// time. The lanes compute with the same IEEE operations and forces are summed in list order, so the
+// claim is bitwise equality, not a tolerance: any difference means a lane took another path.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <random>
+
+#include "contact/contact_law.hpp"
+#include "scene/cell_run.hpp"
+#include "sim/pair_kernel.hpp"
+
+namespace dem {
+namespace {
+
+using namespace contact;
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(const Vec3& a, const Vec3& b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
+
+// A settled pack of the split-bottom cell, driven for a while so that contacts stick, slip and
+// carry histories of every age (R_s = 6 d, H = 4 d: ~900 grain-grain contacts).
+const Simulation& driven_pack() {
+  static const Simulation sim = [] {
+    scene::CellConfig c;
+    c.split_radius = 6.0;
+    c.outer_radius = 1.3018 * 6.0;
+    c.fill_height = 4.0;
+    c.dt = 2e-4;
+    Simulation s = scene::build_cell(c);
+    s.start_drive(0.1);  // 7x the paper's, so that more contacts slip
+    s.run(3000);
+    return s;
+  }();
+  return sim;
+}
+
+template <class Law>
+void expect_lanes_match_one_by_one(const Law& law) {
+  const Simulation& sim = driven_pack();
+  ParticleStore p1 = sim.particles(), p2 = sim.particles();
+  NeighborList nl1(sim.params().skin, Law::has_history), nl2(sim.params().skin, Law::has_history);
+  auto state = sim.neighbors().state();
+  if (!Law::has_history) state.shear.clear();
+  nl1.restore(state);
+  nl2.restore(state);
+  ContactScratch s1, s2;
+  ContactStats c1, c2;
+  // Several steps, so that histories written by the kernel are read back by it.
+  for (int step = 0; step < 5; ++step) {
+    for (auto* p : {&p1, &p2})
+      for (std::size_t i = 0; i < p->size(); ++i) p->f[i] = p->t[i] = Vec3{};
+    c1.reset();
+    c2.reset();
+    pair_forces<double>(law, p1, nl1, 1e-4, c1, s1);
+    pair_forces<Lanes>(law, p2, nl2, 1e-4, c2, s2);
+    ASSERT_GT(c1.contacts, 500);
+    ASSERT_EQ(c1.contacts, c2.contacts);
+    EXPECT_TRUE(same_bits(c1.max_overlap_ratio, c2.max_overlap_ratio));
+    EXPECT_EQ(c1.a, c2.a);
+    EXPECT_EQ(c1.b, c2.b);
+    for (std::size_t i = 0; i < p1.size(); ++i) {
+      ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << "force on grain " << i << " at step " << step;
+      ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << "torque on grain " << i << " at step " << step;
+    }
+    for (std::size_t k = 0; k < nl1.shear().size(); ++k)
+      ASSERT_TRUE(same_bits(nl1.shear()[k], nl2.shear()[k])) << "history of pair " << k;
+  }
+}
+
+const ContactParams kParams;
+
+TEST(PairKernel, LanesEqualOneByOneForThePapersLaw) {
+  expect_lanes_match_one_by_one(ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>{
+      {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}});
+}
+
+TEST(PairKernel, LanesEqualOneByOneForEveryOtherComposition) {
+  expect_lanes_match_one_by_one(ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<true>>{
+      {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 20.0, kParams.mu}});
+  expect_lanes_match_one_by_one(ContactLaw<HookeNormal, ViscousNormalDamping, CoulombSpring<false>>{
+      {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}});
+  expect_lanes_match_one_by_one(ContactLaw<HertzNormal, NoNormalDamping, NoTangential>{{kParams.k_n}, {}, {}});
+  expect_lanes_match_one_by_one(ContactLaw<HookeNormal, ViscousNormalDamping, NoTangential>{
+      {kParams.k_n}, {kParams.gamma_n}, {}});
+}
+
+// The tangential law alone: lanes holding a zero history, a sticking and a slipping contact, and a
+// history parallel to the normal, each equal to the law applied to that contact alone.
+TEST(PairKernel, TangentialLawLanesEqualSingleContacts) {
+  std::printf("[lanes] %d contacts per batch in this build\n", kLanes);
+  const CoulombSpring<true> law{kParams.k_t, 3.0, 0.5};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    PairKinematics<double> one[kLanes];
+    Vec3 shear_one[kLanes];
+    double scale[kLanes], fn[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+      Vec3 n{u(rng), u(rng), u(rng)};
+      n *= 1.0 / norm(n);
+      one[j] = {n, 1e-3, 1e-3, 0.5, u(rng), {u(rng), u(rng), u(rng)}};
+      scale[j] = std::sqrt(1e-3);
+      fn[j] = 1e2 * std::fabs(u(rng));
+      const int kind = (trial + j) % 4;
+      shear_one[j] = kind == 0 ? Vec3{} : kind == 1 ? 1e-6 * Vec3{u(rng), u(rng), u(rng)}
+                     : kind == 2 ? 1e-1 * Vec3{u(rng), u(rng), u(rng)} : 1e-4 * n;
+    }
+    PairKinematics<Lanes> lanes;
+    Vec3T<Lanes> shear_lanes;
+    Lanes scale_l, fn_l;
+    for (int j = 0; j < kLanes; ++j) {
+      lanes::set(lanes.n, j, one[j].n);
+      lanes::set(lanes.overlap, j, one[j].overlap);
+      lanes::set(lanes.overlap_ratio, j, one[j].overlap_ratio);
+      lanes::set(lanes.m_eff, j, one[j].m_eff);
+      lanes::set(lanes.v_n, j, one[j].v_n);
+      lanes::set(lanes.v_t, j, one[j].v_t);
+      lanes::set(shear_lanes, j, shear_one[j]);
+      lanes::set(scale_l, j, scale[j]);
+      lanes::set(fn_l, j, fn[j]);
+    }
+    const Vec3T<Lanes> ft_lanes = law.evaluate(lanes, scale_l, fn_l, shear_lanes, 1e-4);
+    for (int j = 0; j < kLanes; ++j) {
+      const Vec3 ft = law.evaluate(one[j], scale[j], fn[j], shear_one[j], 1e-4);
+      ASSERT_TRUE(same_bits(ft, lanes::get(ft_lanes, j))) << "trial " << trial << " lane " << j;
+      ASSERT_TRUE(same_bits(shear_one[j], lanes::get(shear_lanes, j))) << "trial " << trial << " lane " << j;
+    }
+  }
+}
+
+// A batch that is not full: one to five contacts, so the spare lanes of the last batch repeat a
+// contact that must not be applied twice. Compared with the closed form of a Hookean overlap.
+TEST(PairKernel, PartialBatchesApplyEachContactOnce) {
+  using Law = ContactLaw<HookeNormal, NoNormalDamping, NoTangential>;
+  const Law law{{1000.0}, {}, {}};
+  for (int n_pairs = 1; n_pairs <= 5; ++n_pairs) {
+    ParticleStore p;
+    // Pairs of grains along x, 0.99 d apart (overlap 0.01), pairs 10 d apart from each other.
+    for (int k = 0; k < n_pairs; ++k) {
+      p.add({10.0 * k, 0, 0}, {}, 1.0, Family::mobile, static_cast<std::uint32_t>(2 * k));
+      p.add({10.0 * k + 0.99, 0, 0}, {}, 1.0, Family::mobile, static_cast<std::uint32_t>(2 * k + 1));
+    }
+    NeighborList nl(0.2, false);
+    nl.build(p);
+    ContactScratch scratch;
+    ContactStats stats;
+    pair_forces<Lanes>(law, p, nl, 1e-4, stats, scratch);
+    EXPECT_EQ(stats.contacts, n_pairs);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double expected = (i % 2 == 0 ? -1.0 : 1.0) * 1000.0 * (1.0 - 0.99);  // k_n delta, apart
+      EXPECT_NEAR(p.f[i].x, expected, 1e-9) << n_pairs << " pairs, grain " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dem
