@@ -14,8 +14,10 @@ add_compile_options(-ffp-contract=off)
 # Contacts are evaluated in batches (engine/core/lanes.hpp): 8 per instruction with AVX-512, 4 with
 # AVX2, 2 with the SSE2 every x86-64 has. The bits are the same either way (lane-wise IEEE arithmetic,
 # never fused: -ffp-contract=off), so "auto" builds for the widest the building machine can run. Set
-# sse2 (or avx2) to build for older CPUs. Only the physics library (and what tests or times its kernel)
-# is built with these flags; the rest, Eigen's fits included, stays at the x86-64 baseline.
+# sse2 (or avx2) to build for other CPUs: the binary needs the instruction set it was built for, and
+# shear3d says so at start-up on a CPU without it. Only the physics library (and what tests or times its
+# kernel) gets these flags: the rest, Eigen's fits included, keeps the x86-64 baseline (Eigen refuses
+# AVX-512 without FMA, and the fits then give the same bits whatever SHEAR3D_SIMD is).
 set(SHEAR3D_SIMD "auto" CACHE STRING "contact batches: auto, avx512, avx2 or sse2")
 set_property(CACHE SHEAR3D_SIMD PROPERTY STRINGS auto avx512 avx2 sse2)
 set(SHEAR3D_SIMD_FLAGS_avx512 -mavx512f -mavx512vl)

@@ -84,3 +84,4 @@ add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp apps
 target_link_libraries(shear3d PRIVATE shear3d_spec shear3d_io shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_options(shear3d PRIVATE -Wall -Wextra)
+target_compile_definitions(shear3d PRIVATE SHEAR3D_SIMD_NAME="${SHEAR3D_SIMD_RESOLVED}")

@@ -16,7 +16,8 @@ shear3d_add_test(test_hertz_collision physics SOURCES physics/test_hertz_collisi
 shear3d_add_test(test_restitution physics SOURCES physics/test_restitution.cpp)
 shear3d_add_test(test_sliding_friction physics SOURCES physics/test_sliding_friction.cpp)
 shear3d_add_test(test_tangential_spring unit SOURCES unit/test_tangential_spring.cpp)
-# The batched kernel as the engine builds it, and with the narrower batches of builds for older CPUs.
+# The batched kernel as the engine builds it, and the 2- and 4-lane kernels that builds for older CPUs
+# run (instantiated here at that instruction set, in a binary linked with this build's library).
 shear3d_add_test(test_pair_kernel unit SOURCES unit/test_pair_kernel.cpp)
 target_compile_options(test_pair_kernel PRIVATE ${SHEAR3D_SIMD_FLAGS})
 shear3d_add_test(test_pair_kernel_sse2 unit SOURCES unit/test_pair_kernel.cpp)

@@ -14,6 +14,8 @@
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <filesystem>
 
 #include "apps/batch.hpp"
@@ -32,10 +34,26 @@ CLI::App* spec_command(CLI::App& cli, const char* name, const char* help, dem::a
   return c;
 }
 
+// The physics library is built for one instruction set (CMake SHEAR3D_SIMD, the widest the building
+// machine runs): on a CPU without it, say so instead of dying of an illegal instruction. This file is
+// built for the x86-64 baseline, so the check itself runs anywhere.
+void require_the_built_instruction_set() {
+  const std::string built = SHEAR3D_SIMD_NAME;
+  const bool ok = built == "avx512"  ? __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")
+                  : built == "avx2" ? __builtin_cpu_supports("avx2")
+                                    : true;
+  if (!ok) {
+    std::fprintf(stderr, "shear3d was built for %s (SHEAR3D_SIMD), which this CPU lacks: rebuild on this machine, or "
+                         "configure with -DSHEAR3D_SIMD=avx2 or sse2\n", built.c_str());
+    std::exit(static_cast<int>(dem::ExitCode::failure));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace dem;
+  require_the_built_instruction_set();
   CLI::App cli{"shear3d: granular shear in a split-bottom Couette cell (DEM, reduced units d = m = g = 1)"};
   cli.require_subcommand(1);
 

@@ -71,8 +71,10 @@ namespace {
 std::atomic<std::uint64_t> list_generations{0};
 }
 
+std::uint64_t NeighborList::Generation::next() { return ++list_generations; }
+
 void NeighborList::index_first() {
-  generation_ = ++list_generations;
+  generation_.value = Generation::next();
   offsets_.assign(x_at_build_.size() + 1, 0);
   for (const std::uint32_t a : first_) ++offsets_[a + 1];
   for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) offsets_[i + 1] += offsets_[i];

@@ -54,7 +54,7 @@ class NeighborList {
   long builds() const { return builds_; }
   // Unique in the process for each build or restore of any list: caches of what depends on the list
   // (the force field's wall candidates) compare it to know they are stale.
-  std::uint64_t generation() const { return generation_; }
+  std::uint64_t generation() const { return generation_.value; }
 
   NeighborListState state() const { return {first_, second_, shear_, x_at_build_, builds_}; }
   // Takes a state captured from a list with the same skin and history setting.
@@ -70,7 +70,16 @@ class NeighborList {
   std::vector<Vec3> x_at_build_;
   CellGrid grid_;
   long builds_ = 0;
-  std::uint64_t generation_ = 0;
+  // A copy is another list (its histories will diverge from the original's), so it draws a new number.
+  struct Generation {
+    std::uint64_t value = 0;
+    Generation() = default;
+    Generation(const Generation&) : value(next()) {}
+    Generation& operator=(const Generation&) { value = next(); return *this; }
+    Generation(Generation&&) = default;
+    Generation& operator=(Generation&&) = default;
+    static std::uint64_t next();
+  } generation_;
 };
 
 inline std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {

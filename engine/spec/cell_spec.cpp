@@ -499,6 +499,11 @@ std::string resolved_text(const Values& v, bool (*want)(const KeyDef&) = nullptr
   return os.str();
 }
 
+// Enters every run and pack id: bump it when the step loop computes other bits for the same spec (a
+// changed summation order, say), so that runs, packs and checkpoints of the old arithmetic are not
+// reused or resumed as if they were this code's. 2: contacts in batches, gravity summed first.
+constexpr const char* kStepArithmetic = "\n[engine]\nstep_arithmetic = 2\n";
+
 // FNV-1a, 64 bit (Fowler, Noll, Vo): deterministic everywhere, enough to tell specs apart.
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 0xcbf29ce484222325ULL) {
   for (unsigned char ch : bytes) {
@@ -590,10 +595,11 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
   r.text = resolved_text(c);
   r.source = source;
   const auto at = applied.set_keys.count("initial.file") ? applied.set_keys.at("initial.file").where : name + ":1:1";
-  r.run_id = hex16(fnv1a(resolved_text(c, [](const KeyDef& k) { return k.affects.result; }) + initial_identity(c, at)));
+  r.run_id = hex16(fnv1a(resolved_text(c, [](const KeyDef& k) { return k.affects.result; }) + initial_identity(c, at) +
+                         kStepArithmetic));
   // The pack is the same cell settled at pack_height: its identity is the pack keys plus that height.
   r.pack_id = hex16(fnv1a(resolved_text(c, [](const KeyDef& k) { return k.affects.pack; }) +
-                          "\n[pack]\nheight = " + format_real(c.initial.pack_height) + "\n"));
+                          "\n[pack]\nheight = " + format_real(c.initial.pack_height) + "\n" + kStepArithmetic));
   return r;
 }
 

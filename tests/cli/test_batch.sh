@@ -106,8 +106,11 @@ expect summary_failed 0 "$bin" summary "$R/plan.json" --since "$start"
 contains summary_missing "$tmp/out" "2 runs done, 0 reused, 0 failed, 1 missing"
 rm -f "$victim"
 
-# 6. a stale plan is refused: the spec no longer resolves to the id the plan named
-id=$(basename "$(dirname "$run_file")")
+# 6. a stale plan is refused: the spec no longer resolves to the id the plan named (any run's id but
+# the one H = 2.0 d resolves to; which run sorts first depends on the hashes)
+own_id=$("$bin" check "$exp/cell.toml" --preset "$exp/sweep.toml" --preset "$exp/presets/tiny.toml" \
+  --set geometry.fill_height=2.0 | sed -n 's/^run id: //p')
+id=$(ls "$R"/runs/ | grep -v -x "$own_id" | head -1)
 expect stale_plan 2 "$bin" run "$exp/cell.toml" --preset "$exp/sweep.toml" --preset "$exp/presets/tiny.toml" \
   --set geometry.fill_height=2.0 --expect-id "$id" --out "$tmp/stale" --quiet
 contains stale_reason "$tmp/err" "the plan is stale"
