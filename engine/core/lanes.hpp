@@ -1,7 +1,8 @@
 // Several contacts at once: Lanes holds one double of each of kLanes contacts in a GCC vector, so one
-// instruction advances them all (two SSE2 registers on any x86-64, one AVX register in kernels built
-// for AVX2). Arithmetic is lane-wise IEEE +, -, *, /, sqrt, and never fused (no FMA), so a contact
-// computed in a lane has the same bits as the same contact computed with doubles.
+// instruction advances them all (8 in an AVX-512 register, 4 in an AVX2 one, 2 in the SSE2 register
+// every x86-64 has; CMake's SHEAR3D_SIMD picks). Arithmetic is lane-wise IEEE +, -, *, /, sqrt, and
+// never fused (-ffp-contract=off), so a contact computed in a lane has the same bits as the same
+// contact computed with doubles.
 //
 // The contact laws are written once against these helpers, for T = double and for T = Lanes:
 // select() replaces a branch (both sides are evaluated; the unselected one may be Inf or NaN and is

@@ -63,7 +63,7 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
   Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
   out.pair.resize(nl.size());
   out.first.resize(nl.size());
-  if (out.touched_of != nl.generation() || out.touched.size() != nl.size()) {
+  if (WithHistory && (out.touched_of != nl.generation() || out.touched.size() != nl.size())) {
     out.touched.assign(nl.size(), 1);  // a new list: any pair may hold a history
     out.touched_of = nl.generation();
   }
@@ -84,9 +84,10 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
       pair[n] = k;
       first[n] = static_cast<std::uint32_t>(a);
       n += touching ? 1 : 0;
-      if constexpr (WithHistory)
+      if constexpr (WithHistory) {
         if (touched_before[k] > static_cast<std::uint8_t>(touching)) history[k] = Vec3{};  // one branch, not two
-      touched_before[k] = touching;
+        touched_before[k] = touching;
+      }
     }
   }
   return n;
