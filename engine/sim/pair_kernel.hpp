@@ -20,10 +20,11 @@
 
 namespace dem {
 
-// Scratch of a step, reused: list index and first grain of each contact, and which listed pairs
-// touched at the last evaluation (for the list generation `touched_of`).
+// Scratch of a step, reused: the list index of each contact (its grains are nl.first()[k] and
+// nl.second()[k]), and which listed pairs touched at the last evaluation (for the list generation
+// `touched_of`).
 struct ContactScratch {
-  std::vector<std::uint32_t> pair, first;
+  std::vector<std::uint32_t> pair;
   std::vector<std::uint8_t> touched;
   std::uint64_t touched_of = 0;
 };
@@ -62,14 +63,12 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
   const double* __restrict radius = p.radius.data();
   Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
   out.pair.resize(nl.size());
-  out.first.resize(nl.size());
   if (WithHistory && (out.touched_of != nl.generation() || out.touched.size() != nl.size())) {
     out.touched.assign(nl.size(), 1);  // a new list: any pair may hold a history
     out.touched_of = nl.generation();
   }
   std::uint8_t* __restrict touched_before = out.touched.data();
   std::uint32_t* __restrict pair = out.pair.data();
-  std::uint32_t* __restrict first = out.first.data();
   std::size_t n = 0;
   const std::size_t n_first = nl.offsets().empty() ? 0 : nl.offsets().size() - 1;
   for (std::size_t a = 0; a < n_first; ++a) {
@@ -82,7 +81,6 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
       // always and kept only if touching. A history is zeroed when its pair separates (rare, so that
       // branch is predictable), and only then is the history touched in memory.
       pair[n] = k;
-      first[n] = static_cast<std::uint32_t>(a);
       n += touching ? 1 : 0;
       if constexpr (WithHistory) {
         if (touched_before[k] > static_cast<std::uint8_t>(touching)) history[k] = Vec3{};  // one branch, not two
@@ -99,6 +97,7 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
                     std::size_t n_contacts, double dt, ContactStats& stats) {
   constexpr int W = lanes::count<T>;
   constexpr bool kTangential = Law::tangential_type::active;
+  const std::uint32_t* __restrict first = nl.first().data();
   const std::uint32_t* __restrict second = nl.second().data();
   Vec3* __restrict history = Law::has_history ? nl.shear().data() : nullptr;
   const Vec3* __restrict x = p.x.data();
@@ -117,7 +116,7 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
     for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
       const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
       ka[j] = contacts.pair[c];
-      ia[j] = contacts.first[c];
+      ia[j] = first[ka[j]];
       ib[j] = second[ka[j]];
       lanes::set(xa, j, x[ia[j]]);
       lanes::set(xb, j, x[ib[j]]);
