@@ -26,6 +26,18 @@ target_include_directories(shear3d_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # -fno-math-errno: sqrt without the errno branch, so batched square roots vectorise (values unchanged).
 target_compile_options(shear3d_physics PUBLIC -fno-math-errno -Wno-psabi PRIVATE ${SHEAR3D_SIMD_FLAGS} -Wall -Wextra -Wpedantic)
 
+# Sharing a run among processes, transport-free: the bisection of space and grains as flat records.
+add_library(shear3d_parallel STATIC parallel/bisection.cpp parallel/grain_records.cpp)
+target_link_libraries(shear3d_parallel PUBLIC shear3d_physics)
+target_compile_options(shear3d_parallel PRIVATE -Wall -Wextra -Wpedantic)
+
+# MPI: the session and the domain decomposition over MPI_COMM_WORLD. The only code that includes mpi.h
+# (PRIVATE: MPI's flags do not reach the users of its headers).
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(shear3d_mpi STATIC mpi/mpi_session.cpp mpi/mpi_domain.cpp)
+target_link_libraries(shear3d_mpi PUBLIC shear3d_parallel PRIVATE MPI::MPI_CXX)
+target_compile_options(shear3d_mpi PRIVATE -Wall -Wextra)
+
 # I/O: HDF5 run files and H5MD snapshots, and LAMMPS data files (text). The only code that includes
 # hdf5.h: HDF5 is PRIVATE, so its include directories do not reach users of the io headers.
 add_library(shear3d_io STATIC
@@ -81,7 +93,7 @@ add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp apps
                        apps/plan_command.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp
                        apps/figures/figure_context.cpp apps/figures/builders.cpp apps/figures/fig1.cpp
                        apps/figures/fig2.cpp apps/figures/fig3.cpp apps/figures/fig4.cpp apps/figures/fig5.cpp)
-target_link_libraries(shear3d PRIVATE shear3d_spec shear3d_io shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt
+target_link_libraries(shear3d PRIVATE shear3d_spec shear3d_io shear3d_mpi shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_options(shear3d PRIVATE -Wall -Wextra)
 target_compile_definitions(shear3d PRIVATE SHEAR3D_SIMD_NAME="${SHEAR3D_SIMD_RESOLVED}")

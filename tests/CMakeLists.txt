@@ -37,6 +37,7 @@ shear3d_add_test(test_stability physics SOURCES physics/test_stability.cpp)
 shear3d_add_test(test_cell_spec unit SOURCES unit/test_cell_spec.cpp LIBS shear3d_spec)
 shear3d_add_test(test_initial_spec unit SOURCES unit/test_initial_spec.cpp LIBS shear3d_spec)
 shear3d_add_test(test_packing unit SOURCES unit/test_packing.cpp)
+shear3d_add_test(test_bisection unit SOURCES unit/test_bisection.cpp LIBS shear3d_parallel)
 
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shear3d>
                                    ${PROJECT_SOURCE_DIR}/experiments/cell.toml)
@@ -57,3 +58,20 @@ set_tests_properties(smoke_preset PROPERTIES LABELS pipeline TIMEOUT 600)
 set_tests_properties(smoke_preset batch_runner cli_contract PROPERTIES COST 1000)
 shear3d_add_test(test_analysis unit SOURCES unit/test_analysis.cpp LIBS shear3d_analysis)
 shear3d_add_test(test_plot_io io SOURCES unit/test_plot_io.cpp LIBS shear3d_io shear3d_plot)
+
+# The domain decomposition under mpirun with 1 to 4 processes (oversubscribed on a 2-core machine). The
+# environment lets Open MPI run as root (CI containers), over shared memory, with more processes than cores.
+find_package(MPI REQUIRED COMPONENTS CXX)
+# plm=isolated: one machine, no ssh needed.
+set(SHEAR3D_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl=self,vader;OMPI_MCA_pml=ob1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_plm=isolated")
+add_executable(test_mpi_domain mpi/test_domain.cpp)
+target_link_libraries(test_mpi_domain PRIVATE shear3d_physics shear3d_mpi GTest::gtest)
+target_include_directories(test_mpi_domain PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(test_mpi_domain PRIVATE -Wall -Wextra)
+foreach(np 1 2 3 4)
+  add_test(NAME mpi_domain_np${np} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:test_mpi_domain>)
+  set_tests_properties(mpi_domain_np${np} PROPERTIES LABELS mpi ENVIRONMENT "${SHEAR3D_MPI_TEST_ENV}" PROCESSORS 2 TIMEOUT 300)
+endforeach()
+add_test(NAME mpi_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mpi_cli.sh $<TARGET_FILE:shear3d>
+                              ${PROJECT_SOURCE_DIR}/experiments/cell.toml ${MPIEXEC_EXECUTABLE})
+set_tests_properties(mpi_cli PROPERTIES LABELS mpi ENVIRONMENT "${SHEAR3D_MPI_TEST_ENV}" PROCESSORS 2 TIMEOUT 600)

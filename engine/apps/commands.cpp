@@ -23,9 +23,12 @@
 #include "io/snapshot_writer.hpp"
 #include "io/text_file.hpp"
 #include "scene/cell_run.hpp"
+#include "sim/domain.hpp"
 #include "spec/cell_spec.hpp"
 
 namespace dem::app {
+
+bool SpecArgs::writes() const { return !domain || domain->rank() == 0; }
 
 namespace {
 
@@ -53,8 +56,9 @@ double peak_resident_bytes() {
 
 scene::ProgressFn progress_fn(Progress& progress) {
   return [&progress](const std::string& stage, long done, long total, const Simulation& sim) {
+    // The energy is a sum over all processes: every process computes it, whichever prints.
     const std::string note = stage == "settle" ? fmt::format("KE/grain {:.2e} m g d", sim.kinetic_energy_per_mobile()) : "";
-    progress.update(stage, done, total, sim.particles().size(), note);
+    progress.update(stage, done, total, sim.total_grains(), note);
   };
 }
 
@@ -79,8 +83,9 @@ int run_command(const RunArgs& a) {
   const auto state_path = dir / "state.h5";
   // Temp files of a process that was killed while writing are litter: the files they were to replace
   // are either absent or complete.
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(e.path());
+  if (a.writes())
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(e.path());
   // A checkpoint left by an interrupted run with this run id (the same physics) is resumed; one of
   // another run is not.
   std::optional<scene::CellCheckpoint> resume;
@@ -94,20 +99,24 @@ int run_command(const RunArgs& a) {
     } catch (const std::exception& e) {
       fmt::print(stderr, "note: ignoring unreadable checkpoint {}: {}\n", checkpoint_path.string(), e.what());
     }
-    if (!resume) std::filesystem::remove(checkpoint_path);
+    if (!resume && a.writes()) std::filesystem::remove(checkpoint_path);
   }
-  if (resume) fmt::print(stderr, "resuming from {} at step {} ({})\n", checkpoint_path.string(), resume->sim.step, resume->stage);
+  // Every process must make the same choice (one that could not read the file would start afresh).
+  if (a.domain && a.domain->any(!resume)) resume.reset();
+  if (resume && a.writes()) fmt::print(stderr, "resuming from {} at step {} ({})\n", checkpoint_path.string(), resume->sim.step, resume->stage);
   // The start is read (and checked) before anything of an earlier result is removed: bad input loses nothing.
-  Progress progress(a.quiet, 30.0, a.label);
+  Progress progress(a.quiet || !a.writes(), 30.0, a.label);
   const std::filesystem::path packs = a.packs_dir.empty() ? dir.parent_path() / "packs" : std::filesystem::path(a.packs_dir);
   // A resumed run needs no start: its checkpoint holds the grains.
-  const RunStart start = resume ? RunStart{{}, "checkpoint"} : load_start(spec, packs, progress_fn(progress));
+  const RunStart start = resume ? RunStart{{}, "checkpoint"} : load_start(spec, packs, progress_fn(progress), a.domain);
   // An earlier result must not pass for this run's if this one fails.
-  std::filesystem::remove(run_path);
-  std::filesystem::remove(state_path);
-  std::filesystem::remove(failure_path);
-  std::filesystem::remove(dir / "snapshots.h5");
-  std::filesystem::remove(io::H5mdSnapshotWriter::xdmf_path(dir / "snapshots.h5"));
+  if (a.writes()) {
+    std::filesystem::remove(run_path);
+    std::filesystem::remove(state_path);
+    std::filesystem::remove(failure_path);
+    std::filesystem::remove(dir / "snapshots.h5");
+    std::filesystem::remove(io::H5mdSnapshotWriter::xdmf_path(dir / "snapshots.h5"));
+  }
 
   io::RunMetadata meta;
   meta.code_revision = code_revision();
@@ -121,17 +130,20 @@ int run_command(const RunArgs& a) {
   meta.initial = resume ? "resumed from " + checkpoint_path.string() : start.description;
   std::unique_ptr<io::H5mdSnapshotWriter> snapshots;
   scene::SnapshotFn snapshot = [&](const Simulation& sim) {
+    if (!a.writes()) return;
     if (!snapshots)
-      snapshots = std::make_unique<io::H5mdSnapshotWriter>(dir / "snapshots.h5", sim.particles(), "shear3d", code_revision());
-    snapshots->append(sim.particles(), sim.step(), sim.time());
+      snapshots = std::make_unique<io::H5mdSnapshotWriter>(dir / "snapshots.h5", sim.all_particles(), "shear3d", code_revision());
+    snapshots->append(sim.all_particles(), sim.step(), sim.time());
   };
   scene::CheckpointHooks hooks;
   hooks.every_steps = spec.config.checkpoint_interval > 0 ? spec.config.steps(spec.config.checkpoint_interval) : 0;
-  hooks.save = [&](const scene::CellCheckpoint& k) { io::write_cell_checkpoint(checkpoint_path, k, spec.run_id); };
+  hooks.save = [&](const scene::CellCheckpoint& k) {
+    if (a.writes()) io::write_cell_checkpoint(checkpoint_path, k, spec.run_id);
+  };
   hooks.resume = resume ? &*resume : nullptr;
   scene::CellRunResult result;
   try {
-    result = scene::run_cell(spec.config, progress_fn(progress), snapshot, hooks, start.start ? &*start.start : nullptr);
+    result = scene::run_cell(spec.config, progress_fn(progress), snapshot, hooks, start.start ? &*start.start : nullptr, a.domain);
   } catch (const StabilityError& e) {
     progress.finish();
     if (snapshots) snapshots->close();  // keep the frames leading up to the failure
@@ -144,7 +156,9 @@ int run_command(const RunArgs& a) {
   }
   progress.finish();
   if (snapshots) snapshots->close();
+  if (!a.writes()) return static_cast<int>(ExitCode::ok);  // the first process writes and reports
   meta.finished_utc = utc_now();
+  if (a.domain) meta.command_line += fmt::format("  [{} MPI processes]", a.domain->ranks());
   // The final state first: run.h5 is what marks the run done.
   scene::CellCheckpoint final_state{"final", std::move(result.final_state), result.packing, result.settle, 0, 0, {}};
   io::write_cell_checkpoint(state_path, final_state, spec.run_id);
@@ -164,39 +178,54 @@ int run_command(const RunArgs& a) {
 
 int bench_command(const BenchArgs& a) {
   const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides, a.presets);
-  Progress progress(a.quiet);
+  Progress progress(a.quiet || !a.writes());
   // The spec's start, as a run would have it: benchmarks of a given packing (bench/compare-lammps) set
   // initial.source = "state" so that another code can be run on the very same grains.
-  const RunStart start = load_start(spec, a.packs_dir, progress_fn(progress));
-  Simulation sim = scene::start_cell(spec.config, start.start ? &*start.start : nullptr, nullptr, progress_fn(progress));
+  const RunStart start = load_start(spec, a.packs_dir, progress_fn(progress), a.domain);
+  Simulation sim = scene::start_cell(spec.config, start.start ? &*start.start : nullptr, nullptr, progress_fn(progress), a.domain);
   progress.finish();
   sim.start_drive(spec.config.omega);
   sim.run(a.warmup);
   std::vector<double> walls;
   const long builds_before = sim.neighbor_builds();
+  const double grains = static_cast<double>(sim.total_grains());
   for (int r = 0; r < a.repeats; ++r) {
+    if (a.domain) a.domain->barrier();  // the processes start the clock together
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(a.steps);
-    walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    fmt::print("repeat {}: {} steps in {:.3f} s: {:.4g} particle-steps/s\n", r + 1, a.steps, walls.back(),
-               static_cast<double>(a.steps) * sim.particles().size() / walls.back());
+    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (a.domain) wall = a.domain->max(wall);  // the run takes as long as its slowest process
+    walls.push_back(wall);
+    if (a.writes())
+      fmt::print("repeat {}: {} steps in {:.3f} s: {:.4g} particle-steps/s\n", r + 1, a.steps, walls.back(),
+                 a.steps * grains / walls.back());
   }
   std::vector<double> sorted = walls;
   std::sort(sorted.begin(), sorted.end());
   const double median = sorted[sorted.size() / 2];
+  // Per-process figures summed over the processes (collective: before any process returns).
+  auto total = [&](double local) { return a.domain ? a.domain->sum(local) : local; };
+  const double peak_rss = total(peak_resident_bytes());
+  const double mobile = total(static_cast<double>(sim.particles().n_mobile()));
+  const double listed = total(static_cast<double>(sim.neighbors().size()));
+  const double contacts = total(static_cast<double>(sim.last_contacts().contacts));
+  const double ghosts = total(static_cast<double>(sim.particles().n_ghost));
+  if (!a.writes()) return static_cast<int>(ExitCode::ok);
   nlohmann::json j;
-  j["particles"] = sim.particles().size();
-  j["mobile"] = sim.particles().n_mobile();
+  j["particles"] = sim.total_grains();
+  j["mobile"] = mobile;
+  j["ranks"] = a.domain ? a.domain->ranks() : 1;
+  j["ghosts"] = ghosts;
   j["steps"] = a.steps;
   j["repeats"] = a.repeats;
   j["wall_s"] = median;
   j["wall_s_all"] = walls;
-  j["particle_steps_per_s"] = static_cast<double>(a.steps) * sim.particles().size() / median;
-  j["peak_rss_bytes"] = peak_resident_bytes();
+  j["particle_steps_per_s"] = a.steps * grains / median;
+  j["peak_rss_bytes"] = peak_rss;  // all processes together
   // What a step works through (for the cost model in bench/README.md): listed pairs and grain-grain
   // contacts at the end, list builds during the timed steps.
-  j["listed_pairs"] = sim.neighbors().size();
-  j["contacts"] = sim.last_contacts().contacts;
+  j["listed_pairs"] = listed;
+  j["contacts"] = contacts;
   j["neighbor_builds"] = sim.neighbor_builds() - builds_before;
   j["started_from"] = start.description;
   j["effects"] = sim.forces().describe() + (spec.config.omega != 0.0 ? ", rotating bottom" : "");
@@ -237,10 +266,11 @@ int pack_command(const PackArgs& a) {
   const spec::ResolvedSpec spec = spec::load_cell_spec(a.spec, a.overrides, a.presets);
   require_id("pack", spec.pack_id, a.expect_id);
   const std::filesystem::path out = a.out.empty() ? pack_file(a.packs_dir, spec) : std::filesystem::path(a.out);
-  Progress progress(a.quiet);
+  Progress progress(a.quiet || !a.writes());
   const auto t0 = std::chrono::steady_clock::now();
-  make_pack(spec, out, progress_fn(progress));
+  make_pack(spec, out, progress_fn(progress), a.domain);
   progress.finish();
+  if (!a.writes()) return static_cast<int>(ExitCode::ok);
   fmt::print("wrote {} (pack {}, H = {:.4g} d, {:.1f} s)\n", out.string(), spec.pack_id, spec.initial.pack_height,
              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return static_cast<int>(ExitCode::ok);

@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+namespace dem {
+class Domain;
+}
+
 namespace dem::app {
 
 struct SpecArgs {
@@ -11,6 +15,10 @@ struct SpecArgs {
   std::vector<std::string> presets;    // --preset FILE: partial specs merged over the spec, in order
   std::vector<std::string> overrides;  // --set key=value, applied last
   std::string argv0;                   // the binary (check and plan find the measured speed beside it)
+  // Under an MPI launcher: the processes the run is shared among. Every process runs the command; the
+  // first writes the files and prints.
+  Domain* domain = nullptr;
+  bool writes() const;
 };
 
 struct RunArgs : SpecArgs {

@@ -10,6 +10,8 @@
 //   shear3d check SPEC [--set ...]                      validate and print the resolved scene
 //   shear3d keys                                        every spec key with unit and default
 // Exit codes: 0 ok, 1 failure, 2 bad input (spec, options), 3 the run became unstable.
+// Under mpirun (or srun), run, pack and bench share the simulation among the processes (MPI domain
+// decomposition); the first process writes and prints. Any failure ends every process with its code.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -21,6 +23,7 @@
 #include "apps/batch.hpp"
 #include "apps/commands.hpp"
 #include "core/error.hpp"
+#include "mpi/mpi_session.hpp"
 #include "spec/cell_spec.hpp"
 
 namespace {
@@ -54,6 +57,7 @@ void require_the_built_instruction_set() {
 int main(int argc, char** argv) {
   using namespace dem;
   require_the_built_instruction_set();
+  const mpi::Session mpi(argc, argv);
   CLI::App cli{"shear3d: granular shear in a split-bottom Couette cell (DEM, reduced units d = m = g = 1)"};
   cli.require_subcommand(1);
 
@@ -136,6 +140,17 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
   }
   for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
+  run.domain = pack.domain = bench.domain = mpi.domain();
+  // A failure of one process while the others wait in a collective must end the job, with the code.
+  auto fail = [&](const char* what, ExitCode code, bool same_everywhere) {
+    if (!mpi.active()) std::fprintf(stderr, "error: %s\n", what);
+    else if (!same_everywhere || mpi.rank() == 0) std::fprintf(stderr, "error (process %d of %d): %s\n", mpi.rank(), mpi.ranks(), what);
+    if (mpi.active()) {
+      std::fflush(stderr);
+      mpi.abort(static_cast<int>(code));
+    }
+    return static_cast<int>(code);
+  };
 
   try {
     if (*run_cmd) return app::run_command(run);
@@ -163,14 +178,11 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return static_cast<int>(ExitCode::bad_input);
+    return fail(e.what(), ExitCode::bad_input, true);  // every process reads the same input
   } catch (const StabilityError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return static_cast<int>(ExitCode::unstable);
+    return fail(e.what(), ExitCode::unstable, false);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return static_cast<int>(ExitCode::failure);
+    return fail(e.what(), ExitCode::failure, false);
   }
   return static_cast<int>(ExitCode::failure);
 }

@@ -69,19 +69,23 @@ std::filesystem::path pack_file(const std::filesystem::path& dir, const spec::Re
   return dir / (spec.pack_id + ".h5");
 }
 
-void make_pack(const spec::ResolvedSpec& spec, const std::filesystem::path& path, const scene::ProgressFn& progress) {
+void make_pack(const spec::ResolvedSpec& spec, const std::filesystem::path& path, const scene::ProgressFn& progress,
+               Domain* domain) {
   const scene::CellConfig c = pack_config(spec);
   scene::CellCheckpoint k;
   k.stage = "pack";
-  Simulation sim = scene::build_cell(c, &k.settle, progress);
-  k.packing = scene::packing_stats(sim.particles(), c.outer_radius, 0.0);
+  Simulation sim = scene::build_cell(c, &k.settle, progress, domain);
+  k.packing = scene::packing_stats(sim.collect(), c.outer_radius, 0.0);
   k.sim = sim.capture();
-  std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
-  io::write_cell_checkpoint(path, k, spec.pack_id);
+  if (!domain || domain->rank() == 0) {
+    std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
+    io::write_cell_checkpoint(path, k, spec.pack_id);
+  }
+  if (domain) domain->barrier();  // the others read it next
 }
 
 RunStart load_start(const spec::ResolvedSpec& spec, const std::filesystem::path& packs_dir,
-                    const scene::ProgressFn& progress) {
+                    const scene::ProgressFn& progress, Domain* domain) {
   const auto& init = spec.initial;
   RunStart out;
   switch (init.source) {
@@ -92,14 +96,16 @@ RunStart load_start(const spec::ResolvedSpec& spec, const std::filesystem::path&
       const auto path = pack_file(packs_dir, spec);
       std::string label;
       std::shared_ptr<scene::CellCheckpoint> k;
-      if (std::filesystem::exists(path)) {
+      bool cached = std::filesystem::exists(path);
+      if (domain) cached = !domain->any(!cached);  // all make it, or none
+      if (cached) {
         k = std::make_shared<scene::CellCheckpoint>(io::read_cell_checkpoint(path, &label));
         if (label != spec.pack_id)
           throw std::runtime_error(path.string() + " holds pack " + label + ", not " + spec.pack_id +
                                    ": the pack cache is corrupt; delete the file");
       } else {
         fmt::print(stderr, "settling the shared pack {} (H = {:.3g} d) into {}\n", spec.pack_id, init.pack_height, path.string());
-        make_pack(spec, path, progress);
+        make_pack(spec, path, progress, domain);
         k = std::make_shared<scene::CellCheckpoint>(io::read_cell_checkpoint(path, &label));
       }
       out.start = start_from(k, false, path.string());

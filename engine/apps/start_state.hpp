@@ -15,7 +15,9 @@ namespace dem::app {
 std::filesystem::path pack_file(const std::filesystem::path& dir, const spec::ResolvedSpec& spec);
 
 // Settles the shared pack of `spec` (the cell at initial.pack_height) and writes it atomically to `path`.
-void make_pack(const spec::ResolvedSpec& spec, const std::filesystem::path& path, const scene::ProgressFn& progress);
+// With a domain the pack is settled by all its processes and written by the first.
+void make_pack(const spec::ResolvedSpec& spec, const std::filesystem::path& path, const scene::ProgressFn& progress,
+               Domain* domain = nullptr);
 
 struct RunStart {
   std::optional<scene::CellStart> start;  // empty: insert and settle (initial.source = "settle")
@@ -24,6 +26,6 @@ struct RunStart {
 
 // The start of a run of `spec`; for "pack" the pack is read from (or first made in) `packs_dir`.
 RunStart load_start(const spec::ResolvedSpec& spec, const std::filesystem::path& packs_dir,
-                    const scene::ProgressFn& progress);
+                    const scene::ProgressFn& progress, Domain* domain = nullptr);
 
 }  // namespace dem::app

@@ -7,7 +7,7 @@ namespace dem::integrate {
 
 void kick_drift(ParticleStore& p, double dt) {
   const double half = 0.5 * dt;
-  for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
+  for (std::size_t i = p.n_frozen; i < p.n_local(); ++i) {
     p.v[i] += (half * p.inv_mass[i]) * p.f[i];
     p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
     p.x[i] += dt * p.v[i];
@@ -17,7 +17,7 @@ void kick_drift(ParticleStore& p, double dt) {
 SpeedReport kick(ParticleStore& p, double dt) {
   const double half = 0.5 * dt;
   SpeedReport r;
-  for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
+  for (std::size_t i = p.n_frozen; i < p.n_local(); ++i) {
     p.v[i] += (half * p.inv_mass[i]) * p.f[i];
     p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
     const double v2 = norm2(p.v[i]);

@@ -25,7 +25,7 @@ OmegaField::OmegaField(OmegaGrid grid, long samples_per_block)
 }
 
 void OmegaField::observe(const Simulation& sim) {
-  const ParticleStore& p = sim.particles();
+  const ParticleStore& p = sim.all_particles();
   const double h_surface_layer = grid_.surface_height - grid_.surface_depth;
   for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
     const Vec3& x = p.x[i];

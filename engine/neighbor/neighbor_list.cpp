@@ -23,15 +23,24 @@ void NeighborList::build(const ParticleStore& p) {
   second_.clear();
   const auto& order = grid_.order();
   const std::size_t n_frozen = p.n_frozen;
+  const std::size_t n_local = p.n_local();
 
   auto consider = [&](std::uint32_t a, std::uint32_t b) {
     if (a < n_frozen && b < n_frozen) return;  // frozen grains never interact with each other
     const double reach = p.radius[a] + p.radius[b] + skin_;
-    if (norm2(p.x[a] - p.x[b]) < reach * reach) {
-      // Orient so that `first` is the lower index: pairs then come grouped by first grain.
-      first_.push_back(std::min(a, b));
-      second_.push_back(std::max(a, b));
+    if (!(norm2(p.x[a] - p.x[b]) < reach * reach)) return;
+    if (a >= n_local || b >= n_local) {
+      // A ghost: its owner lists the pair too. Pairs of two ghosts are the owners' alone, and the pair
+      // is oriented by id, so both processes evaluate it with the same operands in the same order and
+      // agree on its force and history to the bit.
+      if ((a >= n_local && b >= n_local) || (is_frozen(p.family[a]) && is_frozen(p.family[b]))) return;
+      first_.push_back(p.id[a] < p.id[b] ? a : b);
+      second_.push_back(p.id[a] < p.id[b] ? b : a);
+      return;
     }
+    // Orient so that `first` is the lower index: pairs then come grouped by first grain.
+    first_.push_back(std::min(a, b));
+    second_.push_back(std::max(a, b));
   };
 
   for (int iz = 0; iz < grid_.nz(); ++iz)
@@ -63,7 +72,7 @@ void NeighborList::build(const ParticleStore& p) {
   }
   if (with_history_) shear_.assign(first_.size(), Vec3{});
   x_at_build_ = p.x;
-  index_first();
+  index_first(x_at_build_.size());
   ++builds_;
 }
 
@@ -73,9 +82,9 @@ std::atomic<std::uint64_t> list_generations{0};
 
 std::uint64_t NeighborList::Generation::next() { return ++list_generations; }
 
-void NeighborList::index_first() {
+void NeighborList::index_first(std::size_t n_grains) {
   generation_.value = Generation::next();
-  offsets_.assign(x_at_build_.size() + 1, 0);
+  offsets_.assign(n_grains + 1, 0);
   for (const std::uint32_t a : first_) ++offsets_[a + 1];
   for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) offsets_[i + 1] += offsets_[i];
 }
@@ -89,10 +98,13 @@ void NeighborList::restore(NeighborListState s) {
   shear_ = std::move(s.shear);
   x_at_build_ = std::move(s.x_at_build);
   builds_ = s.builds;
+  // A list without build positions is stale (a state gathered from several processes carries only the
+  // pairs in contact): needs_rebuild() is true, so the next step rebuilds it, keeping its histories.
+  const std::size_t n = x_at_build_.empty() ? (first_.empty() ? 0 : std::size_t{first_.back()} + 1) : x_at_build_.size();
   for (std::size_t k = 0; k < first_.size(); ++k)
-    if (first_[k] >= x_at_build_.size() || (k > 0 && first_[k] < first_[k - 1]))
+    if (first_[k] >= n || (k > 0 && first_[k] < first_[k - 1]))
       throw std::invalid_argument("NeighborList::restore: pairs not sorted by a first grain of this store");
-  index_first();
+  index_first(n);
 }
 
 bool NeighborList::needs_rebuild(const ParticleStore& p) const {

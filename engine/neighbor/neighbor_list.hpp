@@ -63,7 +63,7 @@ class NeighborList {
  private:
   double skin_;
   bool with_history_;
-  void index_first();  // offsets_ from first_ (n grains = x_at_build_.size()), and a new generation
+  void index_first(std::size_t n_grains);  // offsets_ from first_, and a new generation
 
   std::vector<std::uint32_t> first_, second_, offsets_;
   std::vector<Vec3> shear_;

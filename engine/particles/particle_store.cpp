@@ -53,6 +53,7 @@ void apply_keep(std::vector<T>& col, const std::vector<bool>& keep) {
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
   if (order.size() != size()) throw std::logic_error("ParticleStore::permute: wrong order size");
+  if (n_ghost != 0) throw std::logic_error("ParticleStore::permute: strip the ghosts first");
   for (auto* col : {&x, &v, &w, &f, &t, &x_ref}) apply_order(*col, order);
   for (auto* col : {&radius, &inv_mass, &inv_inertia, &mass}) apply_order(*col, order);
   apply_order(id, order);
@@ -62,13 +63,43 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
 
 void ParticleStore::remove_if_not(const std::vector<bool>& keep) {
   std::size_t frozen_kept = 0;
+  std::size_t ghosts_kept = 0;
   for (std::size_t i = 0; i < n_frozen; ++i) frozen_kept += keep[i] ? 1 : 0;
+  for (std::size_t i = n_local(); i < size(); ++i) ghosts_kept += keep[i] ? 1 : 0;
   for (auto* col : {&x, &v, &w, &f, &t, &x_ref}) apply_keep(*col, keep);
   for (auto* col : {&radius, &inv_mass, &inv_inertia, &mass}) apply_keep(*col, keep);
   apply_keep(id, keep);
   apply_keep(family, keep);
   for (auto& col : wall_shear) apply_keep(col, keep);
   n_frozen = frozen_kept;
+  n_ghost = ghosts_kept;
+}
+
+void ParticleStore::append_copy(const ParticleStore& src, std::size_t i) {
+  x.push_back(src.x[i]);
+  v.push_back(src.v[i]);
+  w.push_back(src.w[i]);
+  f.push_back(src.f[i]);
+  t.push_back(src.t[i]);
+  x_ref.push_back(src.x_ref[i]);
+  radius.push_back(src.radius[i]);
+  inv_mass.push_back(src.inv_mass[i]);
+  inv_inertia.push_back(src.inv_inertia[i]);
+  mass.push_back(src.mass[i]);
+  id.push_back(src.id[i]);
+  family.push_back(src.family[i]);
+  if (wall_shear.size() != src.wall_shear.size()) wall_shear.assign(src.wall_shear.size(), std::vector<Vec3>(size() - 1));
+  for (std::size_t s = 0; s < wall_shear.size(); ++s) wall_shear[s].push_back(src.wall_shear[s][i]);
+}
+
+void ParticleStore::strip_ghosts() {
+  const std::size_t n = n_local();
+  for (auto* col : {&x, &v, &w, &f, &t, &x_ref}) col->resize(n);
+  for (auto* col : {&radius, &inv_mass, &inv_inertia, &mass}) col->resize(n);
+  id.resize(n);
+  family.resize(n);
+  for (auto& col : wall_shear) col.resize(n);
+  n_ghost = 0;
 }
 
 void ParticleStore::enable_wall_history(int slots) {

@@ -27,6 +27,7 @@ class StageProgress final : public Observer {
   void observe(const Simulation& sim) override {
     if (fn_) fn_(stage_, sim.step() - start_, total_, sim);
   }
+  bool reads_grains() const override { return false; }
 
  private:
   const ProgressFn& fn_;
@@ -67,7 +68,7 @@ SimulationParams simulation_params(const CellConfig& c) {
   return s;
 }
 
-Simulation build_cell(const CellConfig& c, SettleReport* settle_report, const ProgressFn& progress) {
+Simulation build_cell(const CellConfig& c, SettleReport* settle_report, const ProgressFn& progress, Domain* domain) {
   Rng rng(c.seed);
   ParticleStore p;
   BottomLayerParams bottom{c.split_radius, c.outer_radius, c.bottom_diameter, -0.5 * c.bottom_diameter};
@@ -88,6 +89,7 @@ Simulation build_cell(const CellConfig& c, SettleReport* settle_report, const Pr
   insert_grains(p, ins, rng, static_cast<std::uint32_t>(n_bottom));
 
   Simulation sim(std::move(p), simulation_params(c));
+  if (domain) sim.distribute(*domain);
   const SettleReport report = settle_cell(sim, c, progress);
   if (settle_report) *settle_report = report;
   sim.reset_particles(trim_to_height(sim.particles(), c.fill_height));
@@ -95,9 +97,10 @@ Simulation build_cell(const CellConfig& c, SettleReport* settle_report, const Pr
 }
 
 Simulation start_cell(const CellConfig& c, const CellStart* start, SettleReport* settle_report,
-                      const ProgressFn& progress) {
-  if (!start) return build_cell(c, settle_report, progress);
+                      const ProgressFn& progress, Domain* domain) {
+  if (!start) return build_cell(c, settle_report, progress, domain);
   Simulation sim = start->make(simulation_params(c));
+  if (domain) sim.distribute(*domain);
   SettleReport report = start->settled;
   if (start->settle) report = settle_cell(sim, c, progress);
   if (settle_report) *settle_report = report;
@@ -108,11 +111,9 @@ Simulation start_cell(const CellConfig& c, const CellStart* start, SettleReport*
 
 void cut_at_fill_height(Simulation& sim, const CellConfig& c) {
   const auto& p = sim.particles();
-  for (std::size_t i = p.n_frozen; i < p.size(); ++i)
-    if (p.x[i].z > c.fill_height) {
-      sim.reset_particles(trim_to_height(p, c.fill_height));
-      return;
-    }
+  bool above = false;
+  for (std::size_t i = p.n_frozen; i < p.n_local() && !above; ++i) above = p.x[i].z > c.fill_height;
+  if (sim.any_process(above)) sim.reset_particles(trim_to_height(p, c.fill_height));
 }
 
 namespace {
@@ -133,21 +134,24 @@ measure::OmegaGrid omega_grid(const CellConfig& c, const PackingStats& packing) 
 }
 
 // Runs `sim` up to global step `end`, handing a checkpoint to the hooks at every global multiple of
-// every_steps on the way. Capturing is const, so checkpoints never change the trajectory.
+// every_steps on the way. Capturing is const, so checkpoints never change a serial trajectory; a
+// distributed one is realigned first (Simulation::realign), so that a resumed run continues it exactly.
 void run_until(Simulation& sim, long end, const CheckpointHooks& hooks, const std::function<CellCheckpoint()>& snapshot_state) {
   while (sim.step() < end) {
     long n = end - sim.step();
     if (hooks.every_steps > 0 && hooks.save) n = std::min(n, hooks.every_steps - sim.step() % hooks.every_steps);
     sim.run(n);
-    if (hooks.every_steps > 0 && hooks.save && sim.step() % hooks.every_steps == 0 && sim.step() < end)
+    if (hooks.every_steps > 0 && hooks.save && sim.step() % hooks.every_steps == 0 && sim.step() < end) {
+      sim.realign();
       hooks.save(snapshot_state());
+    }
   }
 }
 
 }  // namespace
 
 CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const SnapshotFn& snapshot,
-                       const CheckpointHooks& hooks, const CellStart* start) {
+                       const CheckpointHooks& hooks, const CellStart* start, Domain* domain) {
   if (c.blocks < 2) throw InputError("measurement needs at least 2 blocks for an error estimate");
   CellRunResult out;
   out.config = c;
@@ -167,14 +171,15 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     transient_end = r.transient_end_step;
     average_end = r.average_end_step;
     sim.emplace(r.sim, simulation_params(c));
+    if (domain) sim->distribute(*domain);
     out.resumed_from_step = sim->step();
     out.stages.push_back({"build+settle", 0, 0.0, 0.0});
   } else {
     const auto t_build = Clock::now();
-    sim.emplace(start_cell(c, start, &out.settle, progress));
+    sim.emplace(start_cell(c, start, &out.settle, progress, domain));
     const bool settled_here = !start || start->settle;
     out.stages.push_back({"build+settle", settled_here ? c.steps(out.settle.time) : 0, seconds_since(t_build), 0.0});
-    out.packing = packing_stats(sim->particles(), c.outer_radius, 0.0);
+    out.packing = packing_stats(sim->collect(), c.outer_radius, 0.0);
     sim->start_drive(c.omega);
     // The averaging starts on a sampling boundary: observers fire on global step numbers.
     transient_end = sim->step() + c.steps(c.transient_time);
@@ -200,7 +205,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     run_until(*sim, end, hooks, state(name));
     sim->clear_observers();
     StageTiming t{name, sim->step() - from, seconds_since(t0), 0.0};
-    t.particle_steps_per_s = t.wall_s > 0 ? static_cast<double>(t.steps) * sim->particles().size() / t.wall_s : 0.0;
+    t.particle_steps_per_s = t.wall_s > 0 ? static_cast<double>(t.steps) * sim->total_grains() / t.wall_s : 0.0;
     out.stages.push_back(t);
   };
 
@@ -219,7 +224,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
   out.wall_s = seconds_since(t_all);
   const double driven_wall = out.stages[1].wall_s + out.stages[2].wall_s;
   const long driven_steps = out.stages[1].steps + out.stages[2].steps;
-  out.particle_steps_per_s = driven_wall > 0 ? static_cast<double>(driven_steps) * sim->particles().size() / driven_wall : 0.0;
+  out.particle_steps_per_s = driven_wall > 0 ? static_cast<double>(driven_steps) * sim->total_grains() / driven_wall : 0.0;
   return out;
 }
 

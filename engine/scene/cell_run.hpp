@@ -64,19 +64,23 @@ struct CellStart {
   SettleReport settled;    // how the start was settled, if it was (e.g. the pack's report), for the record
 };
 
-// Builds the settled, trimmed, undriven cell.
-Simulation build_cell(const CellConfig& cfg, SettleReport* settle_report = nullptr, const ProgressFn& progress = {});
+// Builds the settled, trimmed, undriven cell. With a domain, every process builds the same grains and
+// the run is shared among them from the first settling step (collective).
+Simulation build_cell(const CellConfig& cfg, SettleReport* settle_report = nullptr, const ProgressFn& progress = {},
+                      Domain* domain = nullptr);
 SimulationParams simulation_params(const CellConfig& cfg);
 
 // The settled, trimmed, undriven cell a run begins with: built and settled here, or loaded from `start`
 // (settled if it asks for it, its drive stopped, cut at H).
 Simulation start_cell(const CellConfig& cfg, const CellStart* start, SettleReport* settle_report = nullptr,
-                      const ProgressFn& progress = {});
+                      const ProgressFn& progress = {}, Domain* domain = nullptr);
 
 // Cuts `sim` at the fill height; leaves it untouched (lists, bits) if no mobile centre is above.
 void cut_at_fill_height(Simulation& sim, const CellConfig& cfg);
 
+// With a domain the run is shared among its processes (collective: every process calls it alike and
+// gets the same result; checkpoints and the final state hold all grains).
 CellRunResult run_cell(const CellConfig& cfg, const ProgressFn& progress = {}, const SnapshotFn& snapshot = {},
-                       const CheckpointHooks& checkpoints = {}, const CellStart* start = nullptr);
+                       const CheckpointHooks& checkpoints = {}, const CellStart* start = nullptr, Domain* domain = nullptr);
 
 }  // namespace dem::scene

@@ -53,7 +53,7 @@ class ForceFieldImpl final : public ForceField {
     auto collect = [&](const auto& wall, int slot) {
       auto& list = wall_candidates_[static_cast<std::size_t>(slot)];
       list.clear();
-      for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
+      for (std::size_t i = p.n_frozen; i < p.n_local(); ++i) {
         if (wall.may_touch(p.x[i], p.radius[i], nl.skin())) list.push_back(static_cast<std::uint32_t>(i));
         else if constexpr (Law::has_history) p.wall_shear[static_cast<std::size_t>(slot)][i] = Vec3{};
       }

@@ -10,6 +10,9 @@ class Observer {
  public:
   virtual ~Observer() = default;
   virtual void observe(const Simulation& sim) = 0;
+  // Whether observe() reads Simulation::all_particles(): a distributed run then gathers the grains
+  // before calling it.
+  virtual bool reads_grains() const { return true; }
 };
 
 }  // namespace dem

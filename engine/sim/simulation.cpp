@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "integrate/velocity_verlet.hpp"
 
@@ -16,6 +17,7 @@ Simulation::Simulation(ParticleStore particles, SimulationParams params)
       guard_(params.guard, params.contact, params.walls) {
   hold_rotating_grains();
   prepare();
+  total_grains_ = p_.size();
 }
 
 Simulation::Simulation(SimulationState state, SimulationParams params)
@@ -35,10 +37,74 @@ Simulation::Simulation(SimulationState state, SimulationParams params)
     if (n >= p_.size()) throw std::invalid_argument("Simulation: captured pair list does not fit the grains");
   neighbors_.restore(std::move(state.neighbors));
   guard_.check_containment(p_, step_, params_.dt);
+  total_grains_ = p_.size();
 }
 
 SimulationState Simulation::capture() const {
-  return {p_, step_, drive_, neighbors_.state(), rebuilds_since_sort_};
+  if (!domain_) return {p_, step_, drive_, neighbors_.state(), rebuilds_since_sort_};
+  // Distributed: the grains gathered in id order and the pairs in contact as a stale list over them
+  // (no build positions), which a restart with any number of processes rebuilds before its first force.
+  SimulationState s{domain_->gather(p_), step_, drive_, {}, 0};
+  const std::vector<HistoryEntry> history = domain_->gather(neighbors_.harvest_history(p_));
+  std::unordered_map<std::uint32_t, std::uint32_t> index;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) index[s.particles.id[i]] = static_cast<std::uint32_t>(i);
+  struct Pair {
+    std::uint32_t first, second;
+    Vec3 shear;
+  };
+  std::vector<Pair> pairs;
+  pairs.reserve(history.size());
+  for (const HistoryEntry& e : history) {
+    const std::uint32_t lo = index.at(static_cast<std::uint32_t>(e.key >> 32));
+    const std::uint32_t hi = index.at(static_cast<std::uint32_t>(e.key & 0xffffffffu));
+    // The entry's shear is oriented for (lower id, higher id); the list's for (first, second).
+    pairs.push_back(lo < hi ? Pair{lo, hi, e.shear} : Pair{hi, lo, -e.shear});
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.first < b.first || (a.first == b.first && a.second < b.second);
+  });
+  for (const Pair& q : pairs) {
+    s.neighbors.first.push_back(q.first);
+    s.neighbors.second.push_back(q.second);
+    s.neighbors.shear.push_back(q.shear);
+  }
+  s.neighbors.builds = neighbors_.builds();
+  return s;
+}
+
+ParticleStore Simulation::collect() const { return domain_ ? domain_->gather(p_) : p_; }
+
+std::size_t Simulation::count_grains() const {
+  return domain_ ? static_cast<std::size_t>(domain_->sum(static_cast<double>(p_.n_local()))) : p_.size();
+}
+
+void Simulation::distribute(Domain& domain) {
+  if (domain_) throw std::logic_error("Simulation::distribute: already distributed");
+  domain_ = &domain;
+  const auto history = neighbors_.harvest_history(p_);
+  domain_->claim(p_);
+  finish_redistribution(history);
+  total_grains_ = count_grains();
+}
+
+void Simulation::realign() {
+  if (!domain_) return;
+  auto history = neighbors_.harvest_history(p_);
+  p_.strip_ghosts();
+  domain_->rebalance(p_);
+  domain_->migrate(p_, history);
+  finish_redistribution(history);
+  rebuilds_since_sort_ = 0;
+}
+
+void Simulation::finish_redistribution(const std::vector<HistoryEntry>& history) {
+  sort_by_cell();
+  // A ghost is needed wherever it may come within R_i + R_j + skin of an owned grain, all of which
+  // lie inside the subdomain at this build.
+  const double reach = 2.0 * domain_->max(p_.max_radius()) + params_.skin;
+  domain_->add_ghosts(p_, reach);
+  neighbors_.build(p_);
+  neighbors_.restore_history(p_, history);
 }
 
 void Simulation::reset_particles(ParticleStore particles) {
@@ -46,9 +112,11 @@ void Simulation::reset_particles(ParticleStore particles) {
   // that travel in the store: trimming a pack must not relax its friction springs.
   const auto history = neighbors_.harvest_history(p_);
   p_ = std::move(particles);
+  p_.strip_ghosts();  // a store derived from particles() of a distributed run
   hold_rotating_grains();
   neighbors_ = NeighborList(params_.skin, forces_->has_history());
   prepare(&history);
+  total_grains_ = count_grains();
 }
 
 void Simulation::hold_rotating_grains() {
@@ -60,12 +128,17 @@ void Simulation::hold_rotating_grains() {
 }
 
 void Simulation::refresh() {
+  if (domain_) {
+    realign();
+    return;
+  }
   const auto history = neighbors_.harvest_history(p_);
   relist();
   neighbors_.restore_history(p_, history);
 }
 
 void Simulation::reorder(const std::vector<std::uint32_t>& order) {
+  if (domain_) throw std::logic_error("reorder: a distributed run orders its grains itself");
   // It must be a permutation that keeps the frozen grains in front.
   std::vector<bool> seen(p_.size(), false);
   if (order.size() != p_.size()) throw std::invalid_argument("reorder: order has the wrong size");
@@ -95,8 +168,16 @@ void Simulation::prepare(const std::vector<HistoryEntry>* history) {
   if (forces_->has_history() && !params_.walls.empty() && p_.wall_shear.empty())
     p_.enable_wall_history(walls::WallSet::slots);
   drive_.apply(p_, step_, params_.dt);
-  relist();
-  if (history) neighbors_.restore_history(p_, *history);
+  if (domain_) {
+    guard_.check_containment(p_, step_, params_.dt);
+    std::vector<HistoryEntry> h = history ? *history : std::vector<HistoryEntry>{};
+    domain_->rebalance(p_);
+    domain_->migrate(p_, h);
+    finish_redistribution(h);
+  } else {
+    relist();
+    if (history) neighbors_.restore_history(p_, *history);
+  }
   contacts_.reset();
   forces_->compute(p_, neighbors_, 0.0, contacts_);  // dt = 0: prime forces without advancing history
   guard_.check_step(p_, step_, params_.dt, {}, contacts_);
@@ -126,18 +207,42 @@ void Simulation::run(long n_steps) {
     integrate::kick_drift(p_, dt);
     ++step_;
     if (drive_.running()) drive_.apply(p_, step_, dt);
-    if (neighbors_.needs_rebuild(p_)) rebuild();
+    if (domain_) {
+      domain_->update_ghosts(p_);
+      if (domain_->any(neighbors_.needs_rebuild(p_))) rebuild();
+    } else if (neighbors_.needs_rebuild(p_)) {
+      rebuild();
+    }
     contacts_.reset();
     forces_->compute(p_, neighbors_, dt, contacts_);
     const integrate::SpeedReport speed = integrate::kick(p_, dt);
     guard_.check_step(p_, step_, dt, speed, contacts_);
+    bool gathered = false;
     for (const Hook& h : observers_)
-      if (step_ % h.every == 0) h.obs->observe(*this);
+      if (step_ % h.every == 0) {
+        if (domain_ && !gathered && h.obs->reads_grains()) {
+          view_ = domain_->gather(p_);
+          gathered = true;
+        }
+        h.obs->observe(*this);
+      }
   }
 }
 
 void Simulation::rebuild() {
   guard_.check_containment(p_, step_, params_.dt);
+  if (domain_) {
+    // Grains change hands at every build; every sort_every_rebuilds builds the cuts move too.
+    auto history = neighbors_.harvest_history(p_);
+    p_.strip_ghosts();
+    if (params_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= params_.sort_every_rebuilds) {
+      domain_->rebalance(p_);
+      rebuilds_since_sort_ = 0;
+    }
+    domain_->migrate(p_, history);
+    finish_redistribution(history);
+    return;
+  }
   const auto history = neighbors_.harvest_history(p_);
   if (params_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= params_.sort_every_rebuilds) {
     sort_by_cell();
@@ -155,7 +260,12 @@ void Simulation::sort_by_cell() {
   const auto& cell = grid.cell_of_point();
   std::vector<std::uint32_t> order(p_.size());
   std::iota(order.begin(), order.end(), 0u);
-  auto by_cell = [&](std::uint32_t a, std::uint32_t b) { return cell[a] < cell[b]; };
+  // Distributed, ties go by id: the order then depends only on which grains a process holds and where,
+  // not on how they arrived (a restart rebuilds the same order).
+  const bool by_id = domain_ != nullptr;
+  auto by_cell = [&](std::uint32_t a, std::uint32_t b) {
+    return cell[a] < cell[b] || (by_id && cell[a] == cell[b] && p_.id[a] < p_.id[b]);
+  };
   std::stable_sort(order.begin(), order.begin() + static_cast<long>(p_.n_frozen), by_cell);
   std::stable_sort(order.begin() + static_cast<long>(p_.n_frozen), order.end(), by_cell);
   p_.permute(order);
@@ -163,9 +273,14 @@ void Simulation::sort_by_cell() {
 
 double Simulation::kinetic_energy_per_mobile() const {
   double e = 0.0;
-  for (std::size_t i = p_.n_frozen; i < p_.size(); ++i)
+  for (std::size_t i = p_.n_frozen; i < p_.n_local(); ++i)
     e += 0.5 * p_.mass[i] * norm2(p_.v[i]) + 0.5 / p_.inv_inertia[i] * norm2(p_.w[i]);
-  return p_.n_mobile() ? e / static_cast<double>(p_.n_mobile()) : 0.0;
+  double n = static_cast<double>(p_.n_mobile());
+  if (domain_) {
+    e = domain_->sum(e);
+    n = domain_->sum(n);
+  }
+  return n > 0 ? e / n : 0.0;
 }
 
 }  // namespace dem

@@ -1,5 +1,6 @@
 // The step loop: velocity Verlet, prescribed drive, Verlet-list maintenance with spatial sorting,
-// force evaluation and the stability guard. Knows nothing of files, specs or MPI.
+// force evaluation and the stability guard. Knows nothing of files, specs or MPI: a run shared among
+// processes goes through a Domain (sim/domain.hpp), whose calls sit at fixed points of the loop.
 #pragma once
 
 #include <memory>
@@ -10,6 +11,7 @@
 #include "neighbor/neighbor_list.hpp"
 #include "particles/particle_store.hpp"
 #include "sim/contact_stats.hpp"
+#include "sim/domain.hpp"
 #include "sim/force_field.hpp"
 #include "sim/observer.hpp"
 #include "sim/stability_guard.hpp"
@@ -46,6 +48,27 @@ class Simulation {
 
   // Advances n steps, calling each observer every `every` steps (counted on the global step number).
   void run(long n_steps);
+
+  // Shares the run among the processes of `domain` from here on. Every process must hold the same
+  // simulation (built or read identically); each then keeps the grains of its subdomain plus ghosts.
+  // Collective, as is everything below marked so once a domain is attached.
+  void distribute(Domain& domain);
+  bool distributed() const { return domain_ != nullptr; }
+  const Domain* domain() const { return domain_; }
+  // Collective: re-cuts the subdomains and rebuilds the lists from the current grains alone, so that
+  // a run continued from a capture taken here matches the uninterrupted run bit for bit (the same
+  // number of processes). Serial: nothing.
+  void realign();
+  // Collective: every grain, on every process, frozen first and each range in id order (serial: the
+  // store as it is).
+  ParticleStore collect() const;
+  // The grains observers measure: all of them. Serial, the store; distributed, the grains gathered for
+  // this step's observers (valid only inside Observer::observe).
+  const ParticleStore& all_particles() const { return domain_ ? view_ : p_; }
+  // Collective: whether `local` holds on any process.
+  bool any_process(bool local) const { return domain_ ? domain_->any(local) : local; }
+  // Grains in the whole simulation (constant between reset_particles calls).
+  std::size_t total_grains() const { return total_grains_; }
   void add_observer(Observer* obs, long every);
   void clear_observers() { observers_.clear(); }
 
@@ -57,6 +80,8 @@ class Simulation {
   // of the grains that remain are kept.
   void reset_particles(ParticleStore particles);
 
+  // The grains this process holds: all of them in a serial run; distributed, the owned grains followed
+  // by ghosts (ParticleStore::n_ghost).
   const ParticleStore& particles() const { return p_; }
   // Direct access for setting up states (tests, restarts). Changing positions by more than skin/2
   // requires refresh() before the next step. Never reorder through it: use reorder().
@@ -78,7 +103,7 @@ class Simulation {
   long step() const { return step_; }
   double time() const { return static_cast<double>(step_) * params_.dt; }
   long neighbor_builds() const { return neighbors_.builds(); }
-  double kinetic_energy_per_mobile() const;  // translational + rotational, m g d
+  double kinetic_energy_per_mobile() const;  // translational + rotational, m g d (collective)
 
  private:
   void prepare(const std::vector<HistoryEntry>* history = nullptr);  // new grain set: list, prime forces
@@ -86,6 +111,9 @@ class Simulation {
   void relist();              // sort, list, keep histories and forces
   void rebuild();
   void sort_by_cell();
+  // Distributed: lists rebuilt after the grains changed hands (p_ has no ghosts).
+  void finish_redistribution(const std::vector<HistoryEntry>& history);
+  std::size_t count_grains() const;
 
   ParticleStore p_;
   SimulationParams params_;
@@ -96,6 +124,9 @@ class Simulation {
   ContactStats contacts_;
   long step_ = 0;
   long rebuilds_since_sort_ = 0;
+  Domain* domain_ = nullptr;
+  std::size_t total_grains_ = 0;
+  mutable ParticleStore view_;  // distributed: all grains, gathered for the observers
   struct Hook {
     Observer* obs;
     long every;

@@ -56,7 +56,7 @@ void StabilityGuard::check_step(const ParticleStore& p, long step, double dt, co
 }
 
 void StabilityGuard::check_containment(const ParticleStore& p, long step, double dt) const {
-  for (std::size_t i = p.n_frozen; i < p.size(); ++i) {
+  for (std::size_t i = p.n_frozen; i < p.n_local(); ++i) {
     const Vec3& x = p.x[i];
     if (!is_finite(x)) fail("non-finite position", p, step, dt, i, std::nullopt, 0.0);
     if (walls_.cylinder) {
