@@ -189,6 +189,7 @@ int bench_command(const BenchArgs& a) {
   std::vector<double> walls;
   const long builds_before = sim.neighbor_builds();
   const double grains = static_cast<double>(sim.total_grains());
+  const DomainTimes before = a.domain ? a.domain->times() : DomainTimes{};
   for (int r = 0; r < a.repeats; ++r) {
     if (a.domain) a.domain->barrier();  // the processes start the clock together
     const auto t0 = std::chrono::steady_clock::now();
@@ -210,12 +211,29 @@ int bench_command(const BenchArgs& a) {
   const double listed = total(static_cast<double>(sim.neighbors().size()));
   const double contacts = total(static_cast<double>(sim.last_contacts().contacts));
   const double ghosts = total(static_cast<double>(sim.particles().n_ghost));
+  // Communication per timed step, the slowest process's and the mean (bench/README.md, cost model).
+  nlohmann::json comm;
+  if (a.domain) {
+    const DomainTimes now = a.domain->times();
+    const double steps_timed = static_cast<double>(a.steps) * a.repeats;
+    auto per_step = [&](double after, double start) {
+      const double mine = (after - start) / steps_timed;
+      return nlohmann::json{{"max", a.domain->max(mine)}, {"mean", a.domain->sum(mine) / a.domain->ranks()}};
+    };
+    comm["ghost_update_s_per_step"] = per_step(now.ghost_updates, before.ghost_updates);
+    comm["reduction_s_per_step"] = per_step(now.reductions, before.reductions);
+    comm["redistribution_s_per_step"] = per_step(now.redistribution, before.redistribution);
+    comm["ghost_bytes_per_step"] = a.domain->sum(now.ghost_bytes - before.ghost_bytes) / steps_timed;
+    comm["local_grains_max"] = a.domain->max(static_cast<double>(sim.particles().n_local()));
+    comm["local_grains_mean"] = grains / a.domain->ranks();
+  }
   if (!a.writes()) return static_cast<int>(ExitCode::ok);
   nlohmann::json j;
   j["particles"] = sim.total_grains();
   j["mobile"] = mobile;
   j["ranks"] = a.domain ? a.domain->ranks() : 1;
   j["ghosts"] = ghosts;
+  if (a.domain) j["communication"] = comm;
   j["steps"] = a.steps;
   j["repeats"] = a.repeats;
   j["wall_s"] = median;

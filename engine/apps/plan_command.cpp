@@ -94,8 +94,9 @@ int plan_command(const PlanArgs& a) {
 
   std::set<std::string> packs;
   std::string all_packs;
+  std::set<std::string> listed;
   for (const auto& r : study.runs)
-    if (r.uses_pack && !packs.count(r.pack_id)) all_packs += " " + pack_path(r);
+    if (r.uses_pack && listed.insert(r.pack_id).second) all_packs += " " + pack_path(r);
   mk += "list-packs:\n\t@printf '%s\\n'" + all_packs + "\n\n";
   for (const auto& r : study.runs)
     if (r.uses_pack && packs.insert(r.pack_id).second)

@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -12,6 +13,19 @@
 namespace dem::mpi {
 
 namespace {
+
+// Adds the wall time of its scope to a counter.
+class Timed {
+ public:
+  explicit Timed(double& total) : total_(total), t0_(MPI_Wtime()) {}
+  ~Timed() { total_ += MPI_Wtime() - t0_; }
+  Timed(const Timed&) = delete;
+  Timed& operator=(const Timed&) = delete;
+
+ private:
+  double& total_;
+  double t0_;
+};
 
 int as_int(std::size_t n) {
   if (n > static_cast<std::size_t>(std::numeric_limits<int>::max()))
@@ -41,6 +55,7 @@ class WorldDomain final : public Domain {
   }
 
   void rebalance(const ParticleStore& p) override {
+    const Timed timed(times_.redistribution);
     std::vector<double> mine;
     mine.reserve(4 * p.n_local());
     for (std::size_t i = 0; i < p.n_local(); ++i) mine.insert(mine.end(), {p.x[i].x, p.x[i].y, p.x[i].z, static_cast<double>(p.id[i])});
@@ -55,6 +70,7 @@ class WorldDomain final : public Domain {
   }
 
   void migrate(ParticleStore& p, std::vector<HistoryEntry>& history) override {
+    const Timed timed(times_.redistribution);
     if (p.n_ghost) throw std::logic_error("Domain::migrate: strip the ghosts first");
     const std::size_t slots = p.wall_shear.size();
     // Where each leaving grain goes; the histories it takes part in go with it.
@@ -86,6 +102,7 @@ class WorldDomain final : public Domain {
   }
 
   void add_ghosts(ParticleStore& p, double reach) override {
+    const Timed timed(times_.redistribution);
     if (p.n_ghost) throw std::logic_error("Domain::add_ghosts: the store has ghosts already");
     const double reach2 = reach * reach;
     const Box& me = cuts_.box(rank_);
@@ -114,6 +131,8 @@ class WorldDomain final : public Domain {
   }
 
   void update_ghosts(ParticleStore& p) override {
+    const Timed timed(times_.ghost_updates);
+    ++times_.steps_exchanged;
     if (neighbours_.empty()) return;
     send_buf_.resize(neighbours_.size());
     for (std::size_t k = 0; k < neighbours_.size(); ++k) {
@@ -124,6 +143,7 @@ class WorldDomain final : public Domain {
     for (std::size_t k = 0; k < neighbours_.size(); ++k) recv_buf_[k].resize(recv_count_[k] * records::kMotionSize);
     std::vector<MPI_Request> req(2 * neighbours_.size());
     for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+      times_.ghost_bytes += static_cast<double>(send_buf_[k].size() * sizeof(double));
       MPI_Irecv(recv_buf_[k].data(), as_int(recv_buf_[k].size()), MPI_DOUBLE, neighbours_[k], kMotionTag, comm_, &req[2 * k]);
       MPI_Isend(send_buf_[k].data(), as_int(send_buf_[k].size()), MPI_DOUBLE, neighbours_[k], kMotionTag, comm_, &req[2 * k + 1]);
     }
@@ -136,18 +156,21 @@ class WorldDomain final : public Domain {
   void barrier() override { MPI_Barrier(comm_); }
 
   bool any(bool local) override {
+    const Timed timed(times_.reductions);
     int in = local ? 1 : 0, out = 0;
     MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, comm_);
     return out != 0;
   }
 
   double max(double local) override {
+    const Timed timed(times_.reductions);
     double out = 0.0;
     MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
     return out;
   }
 
   double sum(double local) override {
+    const Timed timed(times_.reductions);
     std::vector<double> all(static_cast<std::size_t>(ranks_));
     MPI_Allgather(&local, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
     double s = 0.0;
@@ -156,6 +179,7 @@ class WorldDomain final : public Domain {
   }
 
   ParticleStore gather(const ParticleStore& p) override {
+    const Timed timed(times_.gathers);
     const std::size_t slots = p.wall_shear.size();
     std::vector<double> mine;
     mine.reserve(p.n_local() * records::grain_size(slots));
@@ -168,6 +192,7 @@ class WorldDomain final : public Domain {
   }
 
   std::vector<HistoryEntry> gather(const std::vector<HistoryEntry>& local) override {
+    const Timed timed(times_.gathers);
     std::vector<double> mine;
     mine.reserve(local.size() * records::kHistorySize);
     for (const HistoryEntry& e : local) records::pack_history(e, mine);
@@ -178,6 +203,8 @@ class WorldDomain final : public Domain {
     records::sort_unique(out);
     return out;
   }
+
+  DomainTimes times() const override { return times_; }
 
  private:
   static constexpr int kMotionTag = 11, kGhostTag = 12;
@@ -250,6 +277,7 @@ class WorldDomain final : public Domain {
   std::vector<std::vector<std::uint32_t>> send_;      // per neighbour: the local grains it holds as ghosts
   std::vector<std::size_t> recv_count_;               // per neighbour: the ghosts it sends here
   std::vector<std::vector<double>> send_buf_, recv_buf_;
+  DomainTimes times_;
 };
 
 }  // namespace

@@ -6,12 +6,24 @@
 // Every call is collective: all processes make it, in the same order, or none does.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "neighbor/neighbor_list.hpp"
 #include "particles/particle_store.hpp"
 
 namespace dem {
+
+// Where a process's time in the domain's calls went (wall seconds, waiting for slower processes
+// included): the communication side of the cost model in bench/README.md.
+struct DomainTimes {
+  double ghost_updates = 0.0;    // update_ghosts: every step
+  double reductions = 0.0;       // any / max / sum
+  double redistribution = 0.0;   // rebalance, migrate, add_ghosts: at list builds
+  double gathers = 0.0;          // gather: measurements, checkpoints
+  long steps_exchanged = 0;      // update_ghosts calls
+  double ghost_bytes = 0.0;      // sent by update_ghosts
+};
 
 class Domain {
  public:
@@ -44,6 +56,8 @@ class Domain {
   virtual ParticleStore gather(const ParticleStore& p) = 0;
   // The union of the processes' history entries, sorted by key, one per key.
   virtual std::vector<HistoryEntry> gather(const std::vector<HistoryEntry>& local) = 0;
+
+  virtual DomainTimes times() const = 0;  // since construction (not collective)
 };
 
 }  // namespace dem

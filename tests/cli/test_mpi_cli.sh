@@ -75,5 +75,37 @@ done
 expect pack_np2 0 mpi 2 "$bin" pack "$spec" --out "$tmp/pack.h5" --quiet --set geometry.split_radius=4 --set initial.pack_height=2.5
 expect run_from_pack 0 "$bin" run "$spec" --out "$tmp/from_pack" "${small[@]}" --set initial.source=state --set initial.file="$tmp/pack.h5"
 
+# The cluster sweep's job scripts (scripts/slurm-sweep), run here as Slurm would run them: the pack
+# job, each task of the run array, then the figures job.
+root=$(cd "$(dirname "$spec")/.." && pwd)
+exp="$tmp/experiments"
+cp -r "$(dirname "$spec")" "$exp"
+cat >"$exp/presets/tiny.toml" <<'TOML'
+[geometry]
+split_radius = 4.0
+[integration]
+dt = 5.0e-4
+[protocol]
+transient_time = 0.5
+average_time = 2.0
+blocks = 4
+[sweep]
+fill_heights = ["0.5R_s", "0.8R_s"]
+TOML
+S="$tmp/sweep"
+expect slurm_plan 0 env SHEAR3D="$bin" "$root/scripts/slurm-sweep" --experiments "$exp" --preset "$exp/presets/tiny.toml" \
+  --results "$S" --ntasks 2 --dry-run -- --partition=test
+contains slurm_array "$S/slurm/runs.sbatch" "#SBATCH --array=1-2"
+contains slurm_tasks "$S/slurm/runs.sbatch" "#SBATCH --ntasks=2"
+contains slurm_dependency "$tmp/err" "--dependency=afterok:"
+contains slurm_options "$tmp/err" "--partition=test"
+expect slurm_pack 0 env LAUNCH="$mpiexec -n 2" bash "$S/slurm/pack.sbatch"
+for k in 1 2; do expect "slurm_run_$k" 0 env SLURM_ARRAY_TASK_ID=$k LAUNCH="$mpiexec -n 2" bash "$S/slurm/runs.sbatch"; done
+expect slurm_no_run_3 2 env SLURM_ARRAY_TASK_ID=3 LAUNCH="$mpiexec -n 2" bash "$S/slurm/runs.sbatch"
+[ "$(ls "$S"/runs/*/run.h5 2>/dev/null | wc -l)" -eq 2 ] && ok || bad "slurm: the array did not make both runs"
+expect slurm_figures 0 bash "$S/slurm/figures.sbatch"
+for f in fig1 fig2 fig3 fig4 fig5; do [ -f "$S/$f.png" ] && ok || bad "slurm: no $f.png"; done
+contains slurm_summary "$tmp/out" "2 runs done"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
