@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -94,10 +95,10 @@ int run_command(const RunArgs& a) {
     try {
       scene::CellCheckpoint k = io::read_cell_checkpoint(checkpoint_path, &label);
       if (label == spec.run_id) resume = std::move(k);
-      else fmt::print(stderr, "note: {} belongs to another run (id {}, this one {}); starting afresh\n",
+      else if (a.writes()) fmt::print(stderr, "note: {} belongs to another run (id {}, this one {}); starting afresh\n",
                       checkpoint_path.string(), label, spec.run_id);
     } catch (const std::exception& e) {
-      fmt::print(stderr, "note: ignoring unreadable checkpoint {}: {}\n", checkpoint_path.string(), e.what());
+      if (a.writes()) fmt::print(stderr, "note: ignoring unreadable checkpoint {}: {}\n", checkpoint_path.string(), e.what());
     }
     if (!resume && a.writes()) std::filesystem::remove(checkpoint_path);
   }
@@ -144,13 +145,14 @@ int run_command(const RunArgs& a) {
   scene::CellRunResult result;
   try {
     result = scene::run_cell(spec.config, progress_fn(progress), snapshot, hooks, start.start ? &*start.start : nullptr, a.domain);
-  } catch (const StabilityError& e) {
+  } catch (const StabilityError& e) {  // distributed: thrown on every process alike (Simulation::run)
     progress.finish();
     if (snapshots) snapshots->close();  // keep the frames leading up to the failure
-    io::write_text_atomically(failure_path, std::string(e.what()) + "\n");
+    if (a.writes()) io::write_text_atomically(failure_path, std::string(e.what()) + "\n");
     throw;
   } catch (const std::exception& e) {  // any other failure is recorded too, so a batch summary can say so
     progress.finish();
+    // Distributed, it may have struck one process only: that one records it (the job is then ended).
     io::write_text_atomically(failure_path, std::string(e.what()) + "\n");
     throw;
   }
@@ -206,11 +208,13 @@ int bench_command(const BenchArgs& a) {
   const double median = sorted[sorted.size() / 2];
   // Per-process figures summed over the processes (collective: before any process returns).
   auto total = [&](double local) { return a.domain ? a.domain->sum(local) : local; };
+  // Pairs across a cut are listed (and touch) on both of their processes and count twice.
+  auto count = [&](double local) { return static_cast<long long>(std::llround(total(local))); };
   const double peak_rss = total(peak_resident_bytes());
-  const double mobile = total(static_cast<double>(sim.particles().n_mobile()));
-  const double listed = total(static_cast<double>(sim.neighbors().size()));
-  const double contacts = total(static_cast<double>(sim.last_contacts().contacts));
-  const double ghosts = total(static_cast<double>(sim.particles().n_ghost));
+  const long long mobile = count(static_cast<double>(sim.particles().n_mobile()));
+  const long long listed = count(static_cast<double>(sim.neighbors().size()));
+  const long long contacts = count(static_cast<double>(sim.last_contacts().contacts));
+  const long long ghosts = count(static_cast<double>(sim.particles().n_ghost));
   // Communication per timed step, the slowest process's and the mean (bench/README.md, cost model).
   nlohmann::json comm;
   if (a.domain) {
@@ -232,8 +236,10 @@ int bench_command(const BenchArgs& a) {
   j["particles"] = sim.total_grains();
   j["mobile"] = mobile;
   j["ranks"] = a.domain ? a.domain->ranks() : 1;
-  j["ghosts"] = ghosts;
-  if (a.domain) j["communication"] = comm;
+  if (a.domain) {
+    j["ghosts"] = ghosts;
+    j["communication"] = comm;
+  }
   j["steps"] = a.steps;
   j["repeats"] = a.repeats;
   j["wall_s"] = median;

@@ -141,11 +141,20 @@ int main(int argc, char** argv) {
   }
   for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
   run.domain = pack.domain = bench.domain = mpi.domain();
+  if (mpi.active() && mpi.ranks() > 1 && !*run_cmd && !*pack_cmd && !*bench_cmd) {
+    if (mpi.rank() == 0)
+      std::fprintf(stderr, "error: only run, pack and bench share their work among MPI processes; run '%s' without mpirun\n",
+                   cli.get_subcommands().empty() ? "" : cli.get_subcommands().front()->get_name().c_str());
+    return static_cast<int>(ExitCode::bad_input);
+  }
   // A failure of one process while the others wait in a collective must end the job, with the code.
+  // A failure every process meets alike (bad input, an instability the processes agreed on) ends each
+  // of them normally, reported once; one that struck some processes only must end the others too.
   auto fail = [&](const char* what, ExitCode code, bool same_everywhere) {
     if (!mpi.active()) std::fprintf(stderr, "error: %s\n", what);
-    else if (!same_everywhere || mpi.rank() == 0) std::fprintf(stderr, "error (process %d of %d): %s\n", mpi.rank(), mpi.ranks(), what);
-    if (mpi.active()) {
+    else if (!same_everywhere) std::fprintf(stderr, "error (process %d of %d): %s\n", mpi.rank(), mpi.ranks(), what);
+    else if (mpi.rank() == 0) std::fprintf(stderr, "error: %s\n", what);
+    if (mpi.active() && !same_everywhere) {
       std::fflush(stderr);
       mpi.abort(static_cast<int>(code));
     }
@@ -180,7 +189,7 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     return fail(e.what(), ExitCode::bad_input, true);  // every process reads the same input
   } catch (const StabilityError& e) {
-    return fail(e.what(), ExitCode::unstable, false);
+    return fail(e.what(), ExitCode::unstable, true);  // every process throws it alike (Simulation::run)
   } catch (const std::exception& e) {
     return fail(e.what(), ExitCode::failure, false);
   }

@@ -104,7 +104,8 @@ RunStart load_start(const spec::ResolvedSpec& spec, const std::filesystem::path&
           throw std::runtime_error(path.string() + " holds pack " + label + ", not " + spec.pack_id +
                                    ": the pack cache is corrupt; delete the file");
       } else {
-        fmt::print(stderr, "settling the shared pack {} (H = {:.3g} d) into {}\n", spec.pack_id, init.pack_height, path.string());
+        if (!domain || domain->rank() == 0)
+          fmt::print(stderr, "settling the shared pack {} (H = {:.3g} d) into {}\n", spec.pack_id, init.pack_height, path.string());
         make_pack(spec, path, progress, domain);
         k = std::make_shared<scene::CellCheckpoint>(io::read_cell_checkpoint(path, &label));
       }

@@ -162,6 +162,28 @@ class WorldDomain final : public Domain {
     return out != 0;
   }
 
+  unsigned flags(unsigned local) override {
+    const Timed timed(times_.reductions);
+    unsigned out = 0;
+    MPI_Allreduce(&local, &out, 1, MPI_UNSIGNED, MPI_BOR, comm_);
+    return out;
+  }
+
+  std::string first_failure(const std::string& local) override {
+    const Timed timed(times_.reductions);
+    const int n = as_int(local.size());
+    std::vector<int> sizes(static_cast<std::size_t>(ranks_));
+    MPI_Allgather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, comm_);
+    int from = -1;
+    for (int r = 0; r < ranks_ && from < 0; ++r)
+      if (sizes[static_cast<std::size_t>(r)] > 0) from = r;
+    if (from < 0) return {};
+    std::string message(static_cast<std::size_t>(sizes[static_cast<std::size_t>(from)]), '\0');
+    if (rank_ == from) message = local;
+    MPI_Bcast(message.data(), as_int(message.size()), MPI_CHAR, from, comm_);
+    return message;
+  }
+
   double max(double local) override {
     const Timed timed(times_.reductions);
     double out = 0.0;

@@ -52,6 +52,7 @@ class NeighborList {
   double skin() const { return skin_; }
   const CellGrid& grid() const { return grid_; }
   long builds() const { return builds_; }
+  void set_builds(long n) { builds_ = n; }  // a restored run's count (Simulation::distribute)
   // Unique in the process for each build or restore of any list: caches of what depends on the list
   // (the force field's wall candidates) compare it to know they are stale.
   std::uint64_t generation() const { return generation_.value; }

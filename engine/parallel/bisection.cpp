@@ -71,7 +71,9 @@ Bisection Bisection::fit(const std::vector<Vec3>& points, const std::vector<std:
               });
     double cut;
     if (n == 0) {
-      cut = 0.0;
+      // No grains to share: any plane through the box will do, as long as it is inside it (a cut
+      // outside would turn a child box inside out, and box distances would stop being symmetric).
+      cut = std::clamp(0.0, component(box.lo, axis), component(box.hi, axis));
     } else if (k_cut == 0) {
       cut = component(points[order[begin]], axis);
     } else if (k_cut >= n) {

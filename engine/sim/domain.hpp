@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "neighbor/neighbor_list.hpp"
@@ -48,6 +49,11 @@ class Domain {
   // Returns once every process has called it.
   virtual void barrier() = 0;
   virtual bool any(bool local) = 0;
+  // Bitwise or of `local` over the processes (several votes in one reduction).
+  virtual unsigned flags(unsigned local) = 0;
+  // The message of the lowest-ranked process whose `local` is not empty ("" if every one is empty):
+  // how a failure seen by one process becomes every process's, with its diagnosis.
+  virtual std::string first_failure(const std::string& local) = 0;
   virtual double max(double local) = 0;
   // Sums in rank order, so that the result does not depend on message timing.
   virtual double sum(double local) = 0;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "core/error.hpp"
 #include "integrate/velocity_verlet.hpp"
 
 namespace dem {
@@ -38,6 +39,7 @@ Simulation::Simulation(SimulationState state, SimulationParams params)
   neighbors_.restore(std::move(state.neighbors));
   guard_.check_containment(p_, step_, params_.dt);
   total_grains_ = p_.size();
+  restored_ = true;
 }
 
 SimulationState Simulation::capture() const {
@@ -82,9 +84,25 @@ void Simulation::distribute(Domain& domain) {
   if (domain_) throw std::logic_error("Simulation::distribute: already distributed");
   domain_ = &domain;
   const auto history = neighbors_.harvest_history(p_);
+  const long builds = neighbors_.builds();
   domain_->claim(p_);
   finish_redistribution(history);
+  // A restored run continues the captured one, whose list build at the capture this build repeats.
+  if (restored_) neighbors_.set_builds(builds);
   total_grains_ = count_grains();
+}
+
+void Simulation::fail_together(const std::string& mine) { throw StabilityError(domain_->first_failure(mine)); }
+
+template <class Check>
+void Simulation::check_together(Check check) {
+  std::string failure;
+  try {
+    check();
+  } catch (const StabilityError& e) {
+    failure = e.what();
+  }
+  if (domain_->any(!failure.empty())) fail_together(failure);
 }
 
 void Simulation::realign() {
@@ -169,7 +187,7 @@ void Simulation::prepare(const std::vector<HistoryEntry>* history) {
     p_.enable_wall_history(walls::WallSet::slots);
   drive_.apply(p_, step_, params_.dt);
   if (domain_) {
-    guard_.check_containment(p_, step_, params_.dt);
+    check_together([&] { guard_.check_containment(p_, step_, params_.dt); });
     std::vector<HistoryEntry> h = history ? *history : std::vector<HistoryEntry>{};
     domain_->rebalance(p_);
     domain_->migrate(p_, h);
@@ -180,7 +198,8 @@ void Simulation::prepare(const std::vector<HistoryEntry>* history) {
   }
   contacts_.reset();
   forces_->compute(p_, neighbors_, 0.0, contacts_);  // dt = 0: prime forces without advancing history
-  guard_.check_step(p_, step_, params_.dt, {}, contacts_);
+  if (domain_) check_together([&] { guard_.check_step(p_, step_, params_.dt, {}, contacts_); });
+  else guard_.check_step(p_, step_, params_.dt, {}, contacts_);
 }
 
 void Simulation::add_observer(Observer* obs, long every) { observers_.push_back({obs, std::max(1L, every)}); }
@@ -202,36 +221,67 @@ void Simulation::stop_drive() {
 }
 
 void Simulation::run(long n_steps) {
+  if (domain_) {
+    run_distributed(n_steps);
+    return;
+  }
   const double dt = params_.dt;
   for (long k = 0; k < n_steps; ++k) {
     integrate::kick_drift(p_, dt);
     ++step_;
     if (drive_.running()) drive_.apply(p_, step_, dt);
-    if (domain_) {
-      domain_->update_ghosts(p_);
-      if (domain_->any(neighbors_.needs_rebuild(p_))) rebuild();
-    } else if (neighbors_.needs_rebuild(p_)) {
-      rebuild();
-    }
+    if (neighbors_.needs_rebuild(p_)) rebuild();
     contacts_.reset();
     forces_->compute(p_, neighbors_, dt, contacts_);
     const integrate::SpeedReport speed = integrate::kick(p_, dt);
     guard_.check_step(p_, step_, dt, speed, contacts_);
+    for (const Hook& h : observers_)
+      if (step_ % h.every == 0) h.obs->observe(*this);
+  }
+}
+
+// The serial loop with the domain's calls at fixed points. One reduction a step carries both the list
+// rebuild vote and any guard failure of the step before, so the processes stop together, at most half
+// a step after the failing one, with its diagnosis.
+void Simulation::run_distributed(long n_steps) {
+  constexpr unsigned kRebuild = 1u, kFailed = 2u;
+  const double dt = params_.dt;
+  std::string failure;
+  if (n_steps > 0) restored_ = false;
+  for (long k = 0; k < n_steps; ++k) {
+    integrate::kick_drift(p_, dt);
+    ++step_;
+    if (drive_.running()) drive_.apply(p_, step_, dt);
+    domain_->update_ghosts(p_);
+    const unsigned votes = domain_->flags((neighbors_.needs_rebuild(p_) ? kRebuild : 0u) | (failure.empty() ? 0u : kFailed));
+    if (votes & kFailed) fail_together(failure);
+    if (votes & kRebuild) rebuild();
+    contacts_.reset();
+    forces_->compute(p_, neighbors_, dt, contacts_);
+    const integrate::SpeedReport speed = integrate::kick(p_, dt);
+    try {
+      guard_.check_step(p_, step_, dt, speed, contacts_);
+    } catch (const StabilityError& e) {
+      failure = e.what();
+    }
     bool gathered = false;
     for (const Hook& h : observers_)
       if (step_ % h.every == 0) {
-        if (domain_ && !gathered && h.obs->reads_grains()) {
-          view_ = domain_->gather(p_);
-          gathered = true;
+        if (!gathered) {
+          // Nothing unstable is measured: agree on this step's verdict first.
+          if (domain_->any(!failure.empty())) fail_together(failure);
+          if (h.obs->reads_grains()) view_ = domain_->gather(p_);
+          gathered = h.obs->reads_grains();
         }
         h.obs->observe(*this);
       }
   }
+  if (domain_->any(!failure.empty())) fail_together(failure);
 }
 
 void Simulation::rebuild() {
-  guard_.check_containment(p_, step_, params_.dt);
   if (domain_) {
+    check_together([&] { guard_.check_containment(p_, step_, params_.dt); });
     // Grains change hands at every build; every sort_every_rebuilds builds the cuts move too.
     auto history = neighbors_.harvest_history(p_);
     p_.strip_ghosts();
@@ -243,6 +293,7 @@ void Simulation::rebuild() {
     finish_redistribution(history);
     return;
   }
+  guard_.check_containment(p_, step_, params_.dt);
   const auto history = neighbors_.harvest_history(p_);
   if (params_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= params_.sort_every_rebuilds) {
     sort_by_cell();

@@ -111,6 +111,13 @@ class Simulation {
   void relist();              // sort, list, keep histories and forces
   void rebuild();
   void sort_by_cell();
+  void run_distributed(long n_steps);
+  // Distributed: a failure one process saw (its diagnosis in `mine`, empty elsewhere) thrown on every
+  // process, at the same point, with the first failing process's diagnosis.
+  [[noreturn]] void fail_together(const std::string& mine);
+  // Distributed: runs `check` (a guard check) and makes its verdict every process's.
+  template <class Check>
+  void check_together(Check check);
   // Distributed: lists rebuilt after the grains changed hands (p_ has no ghosts).
   void finish_redistribution(const std::vector<HistoryEntry>& history);
   std::size_t count_grains() const;
@@ -126,6 +133,7 @@ class Simulation {
   long rebuilds_since_sort_ = 0;
   Domain* domain_ = nullptr;
   std::size_t total_grains_ = 0;
+  bool restored_ = false;       // constructed from a captured state and not stepped since
   mutable ParticleStore view_;  // distributed: all grains, gathered for the observers
   struct Hook {
     Observer* obs;

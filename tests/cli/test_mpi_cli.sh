@@ -39,6 +39,7 @@ contains bad_input_hint "$tmp/err" "did you mean 'fill_height'"
 expect unstable 3 mpi 2 "$bin" run "$spec" --out "$tmp/unstable" --quiet --set geometry.split_radius=4 \
   --set geometry.fill_height=1.5 --set guard.max_speed=0.05
 contains unstable_diagnosis "$tmp/err" "run became unstable at step"
+[ "$(grep -c "run became unstable" "$tmp/err")" -eq 1 ] && ok || bad "unstable: diagnosis printed $(grep -c "run became unstable" "$tmp/err") times"
 [ -f "$tmp/unstable/run.h5" ] && bad "unstable: run.h5 exists" || ok
 [ -f "$tmp/unstable/run.failed.txt" ] && ok || bad "unstable: no run.failed.txt"
 

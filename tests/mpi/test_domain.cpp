@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "mpi/mpi_session.hpp"
 #include "scene/bottom_layer.hpp"
@@ -150,11 +152,90 @@ TEST(Domain, CaptureRestartsWithAnyProcessCount) {
   serial.run(400);
 
   test::expect_same_store(resumed, uninterrupted);
+  EXPECT_EQ(again.neighbor_builds(), run.neighbor_builds());
   const ParticleStore& s = serial.particles();
   ASSERT_EQ(s.size(), uninterrupted.size());
   EXPECT_LT(max_difference(s.x, uninterrupted.x, s, uninterrupted), 1e-10);
   EXPECT_EQ(k.particles.size(), uninterrupted.size());
   EXPECT_EQ(k.particles.n_ghost, 0u);
+}
+
+// Both processes that hold a pair across a cut keep its tangential history, and they agree to the bit
+// (the pair is oriented by id on both, so both evaluate it with the same operands).
+TEST(Domain, CopiesOfASharedPairsHistoryAgree) {
+  Simulation sim = settled_cell();
+  sim.distribute(*g_domain);
+  double mismatches = 0.0, shared = 0.0;
+  for (int round = 0; round < 4; ++round) {
+    sim.run(150);
+    const auto mine = sim.neighbors().harvest_history(sim.particles());
+    const auto all = g_domain->gather(mine);  // one entry per pair
+    std::map<std::uint64_t, Vec3> first;
+    for (const auto& e : all) first[e.key] = e.shear;
+    const auto& p = sim.particles();
+    std::set<std::uint32_t> ghost(p.id.begin() + static_cast<long>(p.n_local()), p.id.end());
+    double mm = 0.0, sh = 0.0;
+    for (const auto& e : mine) {
+      const bool crosses = ghost.count(static_cast<std::uint32_t>(e.key >> 32)) || ghost.count(static_cast<std::uint32_t>(e.key & 0xffffffffu));
+      sh += crosses ? 1.0 : 0.0;
+      mm += std::memcmp(&first.at(e.key), &e.shear, sizeof(Vec3)) != 0 ? 1.0 : 0.0;
+    }
+    mismatches += g_domain->sum(mm);
+    shared += g_domain->sum(sh);
+  }
+  if (g_domain->ranks() > 1) {
+    EXPECT_GT(shared, 0.0) << "no pair across a cut: the test shows nothing";
+  }
+  EXPECT_EQ(mismatches, 0.0) << "of " << shared << " shared history entries";
+}
+
+// Fewer grains than processes: some own nothing at the start, and grains cross into empty subdomains
+// while two of them collide across a cut; the serial trajectory to round-off.
+TEST(Domain, ProcessesWithoutGrains) {
+  auto make = [] {
+    ParticleStore p;
+    p.add({-1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 1.0, Family::mobile, 0);
+    p.add({1.0, 0.05, 0.0}, {-1.0, 0.0, 0.0}, 1.0, Family::mobile, 1);
+    p.add({0.0, 3.0, 0.2}, {0.0, -1.0, 0.0}, 0.9, Family::mobile, 2);
+    return Simulation(std::move(p), test::free_space(1.0e-4));
+  };
+  Simulation serial = make(), shared = make();
+  shared.distribute(*g_domain);
+  const double empty = g_domain->sum(shared.particles().n_local() == 0 ? 1.0 : 0.0);
+  serial.run(12000);
+  shared.run(12000);
+  const ParticleStore all = shared.collect();
+  const ParticleStore& ref = serial.particles();
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_LT(max_difference(all.x, ref.x, all, ref), 1e-10);
+  EXPECT_LT(max_difference(all.v, ref.v, all, ref), 1e-8);
+  EXPECT_GT(std::abs(ref.v[0].y) + std::abs(ref.v[1].y), 1e-3) << "no collision";
+  if (g_domain->ranks() > 3) {
+    EXPECT_GT(empty, 0.0);
+  }
+}
+
+// A grain going unstable on one process stops every process at the same step with that grain's
+// diagnosis (none is left waiting in a collective).
+TEST(Domain, AnInstabilityOnOneProcessStopsThemAll) {
+  Simulation sim = settled_cell();
+  const auto victim = static_cast<std::uint32_t>(sim.particles().n_frozen + 40);  // a mobile grain (ids: bottom first)
+  sim.distribute(*g_domain);
+  const ParticleStore& p = sim.particles();
+  for (std::size_t i = p.n_frozen; i < p.n_local(); ++i)
+    if (p.id[i] == victim) sim.mutable_particles().v[i] = {0.0, 0.0, 50.0};  // above the 20 d/tau limit
+  std::string message;
+  try {
+    sim.run(50);
+  } catch (const StabilityError& e) {
+    message = e.what();
+  }
+  const double stopped = g_domain->sum(message.empty() ? 0.0 : 1.0);
+  const double same = g_domain->sum(g_domain->first_failure(message) == message ? 1.0 : 0.0);
+  EXPECT_EQ(stopped, g_domain->ranks());
+  EXPECT_EQ(same, g_domain->ranks());
+  EXPECT_NE(message.find("grain id " + std::to_string(victim)), std::string::npos) << message;
+  EXPECT_NE(message.find("exceeds the limit"), std::string::npos) << message;
 }
 
 // Sums over the processes give the serial values.
@@ -175,6 +256,8 @@ TEST(Domain, KineticEnergyAndGrainCountAreGlobal) {
 int main(int argc, char** argv) {
   dem::mpi::Session session(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
+  // An exception ends the process (and mpirun the job) instead of leaving the others in a collective.
+  GTEST_FLAG_SET(catch_exceptions, false);
   if (!session.domain()) {
     std::fprintf(stderr, "run under mpirun: the domain decomposition needs an MPI launcher\n");
     return 2;

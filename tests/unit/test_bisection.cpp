@@ -86,6 +86,26 @@ TEST(Bisection, CutsDoNotDependOnTheOrderOfThePoints) {
   }
 }
 
+// More parts than grains (a process may own nothing): every box is a real box, the boxes tile space
+// (each point has one owner) and box distances are symmetric, so two processes always agree on whether
+// they are neighbours (an asymmetric pair would wait on each other forever).
+TEST(Bisection, MorePartsThanGrainsGivesValidSymmetricBoxes) {
+  Rng rng(13);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = trial % 5;
+    std::vector<Vec3> x;
+    for (std::size_t k = 0; k < n; ++k) x.push_back({rng.uniform(-5.0, 5.0), rng.uniform(-2.0, 3.0), rng.uniform(0.5, 4.0)});
+    const int parts = 2 + trial % 9;
+    const Bisection b = Bisection::fit(x, iota_ids(n), parts);
+    for (int a = 0; a < parts; ++a) {
+      const Box& q = b.box(a);
+      EXPECT_TRUE(q.lo.x <= q.hi.x && q.lo.y <= q.hi.y && q.lo.z <= q.hi.z) << "trial " << trial << " part " << a;
+      for (int c = 0; c < parts; ++c) EXPECT_EQ(distance2(q, b.box(c)), distance2(b.box(c), q));
+    }
+    for (const Vec3& p : x) EXPECT_EQ(distance2(p, b.box(b.owner(p))), 0.0);
+  }
+}
+
 TEST(Bisection, BoxDistance) {
   const Box a{{0, 0, 0}, {1, 1, 1}}, b{{2, 0, 0}, {3, 1, 1}}, c{{1, 1, 1}, {2, 2, 2}};
   EXPECT_DOUBLE_EQ(distance2(a, b), 1.0);
