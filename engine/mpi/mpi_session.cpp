@@ -17,6 +17,10 @@ bool launched_by_mpi() {
 
 Session::Session(int& argc, char**& argv) {
   if (!launched_by_mpi()) return;
+  // Open MPI's shared-memory transport sends messages up to its eager limit (4 KiB by default) without
+  // a handshake; a step's ghost motion is 10-100 KiB a neighbour. 64 KiB cut the exchange from 37-49 to
+  // 20-26 us a step at R_s = 10 d on 2 processes (bench/README.md). The user's own setting wins.
+  setenv("OMPI_MCA_btl_vader_eager_limit", "65536", 0);
   MPI_Init(&argc, &argv);
   active_ = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <set>
@@ -21,6 +22,15 @@ namespace dem {
 namespace {
 
 Domain* g_domain = nullptr;
+
+// The values the tests measure, printed once (by the first process) as in the other physics tests.
+template <class... Args>
+void measured(const char* format, Args... args) {
+  if (g_domain->rank() != 0) return;
+  std::printf("[measured] %d processes: ", g_domain->ranks());
+  std::printf(format, args...);
+  std::printf("\n");
+}
 
 // A small split-bottom cell, settled for a while so that grains touch (friction histories, the rotating
 // disk, the wall and grains on the axis and on the cut planes all take part): ~450 grains.
@@ -80,6 +90,8 @@ TEST(Domain, SharedRunFollowsTheSerialTrajectory) {
   EXPECT_LT(max_difference(all.x, ref.x, all, ref), 1e-10);
   EXPECT_LT(max_difference(all.v, ref.v, all, ref), 1e-8);
   EXPECT_LT(max_difference(all.w, ref.w, all, ref), 1e-7);
+  measured("after 1000 steps max |dx| = %.2g d, |dv| = %.2g d/tau against the serial run (%zu grains, %zu ghosts here)",
+           max_difference(all.x, ref.x, all, ref), max_difference(all.v, ref.v, all, ref), all.size(), shared.particles().n_ghost);
   EXPECT_EQ(serial.step(), shared.step());
 }
 
@@ -126,6 +138,8 @@ TEST(Domain, MigrationConservesGrainsAndMomentum) {
   std::set<std::uint32_t> ids(all.id.begin(), all.id.end());
   EXPECT_EQ(ids.size(), 400u);
   EXPECT_LT(norm(momentum(all) - before), 1e-12 * scale);
+  measured("momentum change %.2g of sum m|v|, %.0f grains changed subdomain, %ld list builds", norm(momentum(all) - before) / scale,
+           arrived_all, sim.neighbor_builds() - builds_before);
   EXPECT_GT(sim.neighbor_builds(), builds_before);
   if (g_domain->ranks() > 1) {
     EXPECT_GT(arrived_all, 0.0) << "no grain changed subdomain: the test shows nothing";
@@ -156,6 +170,7 @@ TEST(Domain, CaptureRestartsWithAnyProcessCount) {
   const ParticleStore& s = serial.particles();
   ASSERT_EQ(s.size(), uninterrupted.size());
   EXPECT_LT(max_difference(s.x, uninterrupted.x, s, uninterrupted), 1e-10);
+  measured("resumed serially from the capture: max |dx| = %.2g d after 400 steps", max_difference(s.x, uninterrupted.x, s, uninterrupted));
   EXPECT_EQ(k.particles.size(), uninterrupted.size());
   EXPECT_EQ(k.particles.n_ghost, 0u);
 }
@@ -187,6 +202,7 @@ TEST(Domain, CopiesOfASharedPairsHistoryAgree) {
     EXPECT_GT(shared, 0.0) << "no pair across a cut: the test shows nothing";
   }
   EXPECT_EQ(mismatches, 0.0) << "of " << shared << " shared history entries";
+  measured("%.0f of %.0f copies of shared pair histories differ", mismatches, shared);
 }
 
 // Fewer grains than processes: some own nothing at the start, and grains cross into empty subdomains
