@@ -76,16 +76,10 @@ void ParticleStore::remove_if_not(const std::vector<bool>& keep) {
 }
 
 void ParticleStore::append_copy(const ParticleStore& src, std::size_t i) {
-  x.push_back(src.x[i]);
-  v.push_back(src.v[i]);
-  w.push_back(src.w[i]);
-  f.push_back(src.f[i]);
-  t.push_back(src.t[i]);
-  x_ref.push_back(src.x_ref[i]);
-  radius.push_back(src.radius[i]);
-  inv_mass.push_back(src.inv_mass[i]);
-  inv_inertia.push_back(src.inv_inertia[i]);
-  mass.push_back(src.mass[i]);
+  for (auto col : {&ParticleStore::x, &ParticleStore::v, &ParticleStore::w, &ParticleStore::f, &ParticleStore::t, &ParticleStore::x_ref})
+    (this->*col).push_back((src.*col)[i]);
+  for (auto col : {&ParticleStore::radius, &ParticleStore::inv_mass, &ParticleStore::inv_inertia, &ParticleStore::mass})
+    (this->*col).push_back((src.*col)[i]);
   id.push_back(src.id[i]);
   family.push_back(src.family[i]);
   if (wall_shear.size() != src.wall_shear.size()) wall_shear.assign(src.wall_shear.size(), std::vector<Vec3>(size() - 1));

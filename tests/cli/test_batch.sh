@@ -28,18 +28,7 @@ mtime() { stat -c %Y.%y "$1"; }
 
 exp="$tmp/experiments"
 cp -r "$src" "$exp"
-cat >"$exp/presets/tiny.toml" <<'TOML'
-[geometry]
-split_radius = 4.0
-[integration]
-dt = 5.0e-4
-[protocol]
-transient_time = 0.5
-average_time = 2.0
-blocks = 4
-[sweep]
-fill_heights = ["0.5R_s", "0.8R_s"]
-TOML
+cp "$(dirname "${BASH_SOURCE[0]}")/tiny.toml" "$exp/presets/tiny.toml"
 R="$tmp/results"
 make_graph() { make --no-print-directory -k -f "$R/plan.mk" SHEAR3D="$bin" "$@"; }
 

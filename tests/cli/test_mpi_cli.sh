@@ -81,18 +81,7 @@ expect run_from_pack 0 "$bin" run "$spec" --out "$tmp/from_pack" "${small[@]}" -
 root=$(cd "$(dirname "$spec")/.." && pwd)
 exp="$tmp/experiments"
 cp -r "$(dirname "$spec")" "$exp"
-cat >"$exp/presets/tiny.toml" <<'TOML'
-[geometry]
-split_radius = 4.0
-[integration]
-dt = 5.0e-4
-[protocol]
-transient_time = 0.5
-average_time = 2.0
-blocks = 4
-[sweep]
-fill_heights = ["0.5R_s", "0.8R_s"]
-TOML
+cp "$(dirname "${BASH_SOURCE[0]}")/tiny.toml" "$exp/presets/tiny.toml"
 S="$tmp/sweep"
 expect slurm_plan 0 env SHEAR3D="$bin" "$root/scripts/slurm-sweep" --experiments "$exp" --preset "$exp/presets/tiny.toml" \
   --results "$S" --ntasks 2 --dry-run -- --partition=test
