@@ -7,17 +7,7 @@
 # Usage: test_batch.sh path/to/shear3d path/to/experiments
 set -u
 bin=$1 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0 passes=0
-ok() { passes=$((passes + 1)); }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-expect() {  # expect NAME CODE COMMAND...
-  local name=$1 want=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
-  if [ "$got" -eq "$want" ]; then ok; else bad "$name: exit $got, expected $want"; cat "$tmp/out" "$tmp/err"; fi
-}
-contains() { if grep -qF -- "$3" "$2"; then ok; else bad "$1: '$3' not in $2"; cat "$2"; fi; }
+. "$(dirname "${BASH_SOURCE[0]}")/harness.sh"
 same_field() {  # same_field NAME FILE_A FILE_B: /field/omega bitwise equal
   h5dump -m %.17g -d /field/omega "$2" | grep -v HDF5 >"$tmp/fa" 2>/dev/null
   h5dump -m %.17g -d /field/omega "$3" | grep -v HDF5 >"$tmp/fb" 2>/dev/null
@@ -178,5 +168,4 @@ if [ -n "$killed" ]; then
   same_field kill_bitwise "$K/runs/$kid/run.h5" "$tmp/uninterrupted/run.h5"
 fi
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -4,19 +4,7 @@
 # Usage: test_mpi_cli.sh path/to/shear3d path/to/experiments/cell.toml MPIEXEC
 set -u
 bin=$1 spec=$2 mpiexec=$3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0 passes=0
-ok() { passes=$((passes + 1)); }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-expect() {  # expect NAME CODE COMMAND...
-  local name=$1 want=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
-  if [ "$got" -eq "$want" ]; then ok; else bad "$name: exit $got, expected $want"; cat "$tmp/err"; fi
-}
-contains() {  # contains NAME FILE TEXT
-  if grep -qF -- "$3" "$2"; then ok; else bad "$1: '$3' not in $2:"; cat "$2"; fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/harness.sh"
 same_fields() {  # same_fields NAME RUN_A RUN_B: the averaged fields bitwise equal
   for d in /field/omega /field/omega_err /profiles/axial/omega /profiles/surface/omega; do
     h5dump -m %.17g -d "$d" "$2" | grep -v HDF5 >"$tmp/a" 2>/dev/null
@@ -97,5 +85,4 @@ expect slurm_figures 0 bash "$S/slurm/figures.sbatch"
 for f in fig1 fig2 fig3 fig4 fig5; do [ -f "$S/$f.png" ] && ok || bad "slurm: no $f.png"; done
 contains slurm_summary "$tmp/out" "2 runs done"
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish
