@@ -107,12 +107,15 @@ void Simulation::check_together(Check check) {
 
 void Simulation::realign() {
   if (!domain_) return;
-  auto history = neighbors_.harvest_history(p_);
+  redistribute(neighbors_.harvest_history(p_), true);
+  rebuilds_since_sort_ = 0;
+}
+
+void Simulation::redistribute(std::vector<HistoryEntry> history, bool recut) {
   p_.strip_ghosts();
-  domain_->rebalance(p_);
+  if (recut) domain_->rebalance(p_);
   domain_->migrate(p_, history);
   finish_redistribution(history);
-  rebuilds_since_sort_ = 0;
 }
 
 void Simulation::finish_redistribution(const std::vector<HistoryEntry>& history) {
@@ -188,10 +191,7 @@ void Simulation::prepare(const std::vector<HistoryEntry>* history) {
   drive_.apply(p_, step_, params_.dt);
   if (domain_) {
     check_together([&] { guard_.check_containment(p_, step_, params_.dt); });
-    std::vector<HistoryEntry> h = history ? *history : std::vector<HistoryEntry>{};
-    domain_->rebalance(p_);
-    domain_->migrate(p_, h);
-    finish_redistribution(h);
+    redistribute(history ? *history : std::vector<HistoryEntry>{}, true);
   } else {
     relist();
     if (history) neighbors_.restore_history(p_, *history);
@@ -264,17 +264,18 @@ void Simulation::run_distributed(long n_steps) {
     } catch (const StabilityError& e) {
       failure = e.what();
     }
-    bool gathered = false;
+    bool due = false, reads = false;
     for (const Hook& h : observers_)
       if (step_ % h.every == 0) {
-        if (!gathered) {
-          // Nothing unstable is measured: agree on this step's verdict first.
-          if (domain_->any(!failure.empty())) fail_together(failure);
-          if (h.obs->reads_grains()) view_ = domain_->gather(p_);
-          gathered = h.obs->reads_grains();
-        }
-        h.obs->observe(*this);
+        due = true;
+        reads = reads || h.obs->reads_grains();
       }
+    if (!due) continue;
+    // Nothing unstable is measured: agree on this step's verdict first, then gather once.
+    if (domain_->any(!failure.empty())) fail_together(failure);
+    if (reads) view_ = domain_->gather(p_);
+    for (const Hook& h : observers_)
+      if (step_ % h.every == 0) h.obs->observe(*this);
   }
   if (domain_->any(!failure.empty())) fail_together(failure);
 }
@@ -283,14 +284,9 @@ void Simulation::rebuild() {
   if (domain_) {
     check_together([&] { guard_.check_containment(p_, step_, params_.dt); });
     // Grains change hands at every build; every sort_every_rebuilds builds the cuts move too.
-    auto history = neighbors_.harvest_history(p_);
-    p_.strip_ghosts();
-    if (params_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= params_.sort_every_rebuilds) {
-      domain_->rebalance(p_);
-      rebuilds_since_sort_ = 0;
-    }
-    domain_->migrate(p_, history);
-    finish_redistribution(history);
+    const bool recut = params_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= params_.sort_every_rebuilds;
+    if (recut) rebuilds_since_sort_ = 0;
+    redistribute(neighbors_.harvest_history(p_), recut);
     return;
   }
   guard_.check_containment(p_, step_, params_.dt);

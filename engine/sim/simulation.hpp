@@ -118,6 +118,8 @@ class Simulation {
   // Distributed: runs `check` (a guard check) and makes its verdict every process's.
   template <class Check>
   void check_together(Check check);
+  // Distributed: ghosts dropped, the cuts moved (if `recut`), grains handed to their owners, lists rebuilt.
+  void redistribute(std::vector<HistoryEntry> history, bool recut);
   // Distributed: lists rebuilt after the grains changed hands (p_ has no ghosts).
   void finish_redistribution(const std::vector<HistoryEntry>& history);
   std::size_t count_grains() const;
