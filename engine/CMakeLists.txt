@@ -16,6 +16,7 @@ add_library(shear3d_physics STATIC
   sim/stability_guard.cpp
   sim/simulation.cpp
   measure/block_average.cpp
+  measure/blocking.cpp
   measure/omega_field.cpp
   scene/bottom_layer.cpp
   scene/insertion.cpp
@@ -73,7 +74,8 @@ add_library(shear3d_plot STATIC plot/table.cpp)
 target_include_directories(shear3d_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(shear3d_plot PRIVATE -Wall -Wextra -Wpedantic)
 
-add_library(shear3d_analysis STATIC analysis/least_squares.cpp analysis/profile_fits.cpp analysis/shear_band_theory.cpp)
+add_library(shear3d_analysis STATIC analysis/least_squares.cpp analysis/profile_fits.cpp analysis/shear_band_theory.cpp
+                                     analysis/ensemble.cpp)
 target_include_directories(shear3d_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shear3d_analysis PRIVATE Eigen3::Eigen)
 target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)

@@ -31,6 +31,7 @@ shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp
 shear3d_add_test(test_io io SOURCES unit/test_io.cpp LIBS shear3d_io hdf5::hdf5)
 shear3d_add_test(test_lammps_data io SOURCES unit/test_lammps_data.cpp LIBS shear3d_io)
 shear3d_add_test(test_omega_binning unit SOURCES unit/test_omega_binning.cpp)
+shear3d_add_test(test_blocking unit SOURCES unit/test_blocking.cpp)
 shear3d_add_test(test_bottom_layer unit SOURCES unit/test_bottom_layer.cpp)
 shear3d_add_test(test_rotating_bottom physics SOURCES physics/test_rotating_bottom.cpp)
 shear3d_add_test(test_stability physics SOURCES physics/test_stability.cpp)

@@ -145,6 +145,7 @@ SimulationState get_state(const H5File& f, const std::filesystem::path& path) {
   return s;
 }
 
+// The fixed blocks as in format 1, and in <g>/blocking the blocking tree ([level][bin] arrays flattened).
 void put_block(H5File& f, const std::string& g, const measure::BlockRatio::State& b) {
   f.create_group(g);
   f.set_attribute(g, "blocks", static_cast<std::int64_t>(b.blocks));
@@ -155,6 +156,19 @@ void put_block(H5File& f, const std::string& g, const measure::BlockRatio::State
   put_doubles(f, g + "/sum_q", b.sum_q);
   put_doubles(f, g + "/sum_q2", b.sum_q2);
   put_ints(f, g + "/n_q", b.n_q);
+  const std::string t = g + "/blocking";
+  const measure::BlockingTree::State& s = b.blocking;
+  f.create_group(t);
+  f.set_attribute(t, "samples", s.samples);
+  put_doubles(f, t + "/shift", s.shift);
+  put_ints(f, t + "/shift_set", s.shift_set);
+  put_doubles(f, t + "/pending_num", s.pending_num);
+  put_doubles(f, t + "/pending_den", s.pending_den);
+  put_doubles(f, t + "/sum_d", s.sum_d);
+  put_doubles(f, t + "/sum_y", s.sum_y);
+  put_doubles(f, t + "/sum_yy", s.sum_yy);
+  put_doubles(f, t + "/sum_yd", s.sum_yd);
+  put_doubles(f, t + "/sum_dd", s.sum_dd);
 }
 
 measure::BlockRatio::State get_block(const H5File& f, const std::string& g) {
@@ -167,8 +181,25 @@ measure::BlockRatio::State get_block(const H5File& f, const std::string& g) {
   b.sum_q = get_doubles(f, g + "/sum_q");
   b.sum_q2 = get_doubles(f, g + "/sum_q2");
   b.n_q = get_ints<std::size_t>(f, g + "/n_q");
+  const std::string t = g + "/blocking";
+  if (!f.exists(t)) return b;  // an empty accumulator (a checkpoint outside the averaging stage)
+  measure::BlockingTree::State& s = b.blocking;
+  s.samples = f.read_attribute_int64(t, "samples");
+  s.shift = get_doubles(f, t + "/shift");
+  s.shift_set = get_ints<std::int64_t>(f, t + "/shift_set");
+  s.pending_num = get_doubles(f, t + "/pending_num");
+  s.pending_den = get_doubles(f, t + "/pending_den");
+  s.sum_d = get_doubles(f, t + "/sum_d");
+  s.sum_y = get_doubles(f, t + "/sum_y");
+  s.sum_yy = get_doubles(f, t + "/sum_yy");
+  s.sum_yd = get_doubles(f, t + "/sum_yd");
+  s.sum_dd = get_doubles(f, t + "/sum_dd");
   return b;
 }
+
+// /field attribute `accumulators`: 2 since the blocking analysis (absent before). The averages of an
+// older checkpoint cannot be continued.
+constexpr std::int64_t kFieldAccumulators = 2;
 
 }  // namespace
 
@@ -201,6 +232,7 @@ void write_cell_checkpoint(const std::filesystem::path& path, const scene::CellC
     f.set_attribute("/protocol", "settle_ke_per_grain", k.settle.ke_per_grain);
     f.create_group("/field");
     f.set_attribute("/field", "samples", static_cast<std::int64_t>(k.field.samples));
+    f.set_attribute("/field", "accumulators", kFieldAccumulators);
     put_block(f, "/field/field", k.field.field);
     put_block(f, "/field/surface", k.field.surface);
     put_block(f, "/field/axial", k.field.axial);
@@ -225,6 +257,11 @@ scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, st
   k.settle.time = f.read_attribute_double("/protocol", "settle_time");
   k.settle.ke_per_grain = f.read_attribute_double("/protocol", "settle_ke_per_grain");
   k.field.samples = f.read_attribute_int64("/field", "samples");
+  const std::int64_t accumulators =
+      f.has_attribute("/field", "accumulators") ? f.read_attribute_int64("/field", "accumulators") : 1;
+  if (k.stage == "average" && accumulators != kFieldAccumulators)
+    throw std::runtime_error(path.string() + ": its averages were written by an older shear3d (without the blocking "
+                             "analysis) and cannot be resumed");
   k.field.field = get_block(f, "/field/field");
   k.field.surface = get_block(f, "/field/surface");
   k.field.axial = get_block(f, "/field/axial");

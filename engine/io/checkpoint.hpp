@@ -23,7 +23,12 @@ void write_checkpoint(const std::filesystem::path& path, const SimulationState& 
 SimulationState read_checkpoint(const std::filesystem::path& path, std::string* label = nullptr);
 
 // A cell run in its driven stages: the simulation state above plus /protocol (stage, stage end steps,
-// packing and settle reports as attributes) and /field (the averaging accumulators, exactly).
+// packing and settle reports as attributes) and /field (the averaging accumulators, exactly): attrs
+// samples, accumulators (2: fixed blocks + blocking tree); per accumulator <field|surface|axial|torque>
+// the fixed blocks {num,den,num_total,den_total,sum_q,sum_q2,n_q} (attr blocks) and the blocking tree in
+// <acc>/blocking (attr samples; shift, shift_set [bins]; pending_num, pending_den, sum_d, sum_y, sum_yy,
+// sum_yd, sum_dd [levels x bins]). An "average" checkpoint without `accumulators` (an older shear3d) is
+// refused with an error, which a run treats as an unreadable checkpoint: it starts afresh.
 void write_cell_checkpoint(const std::filesystem::path& path, const scene::CellCheckpoint& checkpoint,
                            const std::string& label = "");
 scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, std::string* label = nullptr);

@@ -16,7 +16,7 @@ namespace {
 using scene::CellConfig;
 
 constexpr const char* kFormat = "shear3d-run";
-constexpr std::int64_t kFormatVersion = 1;
+constexpr std::int64_t kFormatVersion = 2;
 
 // Every CellConfig field, once: f(section, name, value) with section "" (top level), "contact" or
 // "guard". Both the JSON and the /parameters attributes come from this list.
@@ -102,10 +102,16 @@ void validate(const measure::OmegaResult& o) {
   const std::size_t nr = o.r_edges.size() - 1, nh = o.h_edges.size() - 1;
   require_size(o.omega, nr * nh, "omega");
   require_size(o.omega_err, nr * nh, "omega_err");
+  require_size(o.omega_err_fixed, nr * nh, "omega_err_fixed");
+  require_size(o.omega_tau_int, nr * nh, "omega_tau_int");
+  require_size(o.omega_plateau, nr * nh, "omega_plateau");
   require_size(o.count, nr * nh, "count");
   require_size(o.packing_fraction, nr * nh, "packing_fraction");
-  for (const auto* v : {&o.surface_omega, &o.surface_err, &o.surface_count}) require_size(*v, nr, "surface profile");
-  for (const auto* v : {&o.axial_omega, &o.axial_err, &o.axial_count}) require_size(*v, nh, "axial profile");
+  for (const auto* v : {&o.surface_omega, &o.surface_err, &o.surface_err_fixed, &o.surface_tau_int, &o.surface_plateau,
+                        &o.surface_count})
+    require_size(*v, nr, "surface profile");
+  for (const auto* v : {&o.axial_omega, &o.axial_err, &o.axial_err_fixed, &o.axial_tau_int, &o.axial_plateau, &o.axial_count})
+    require_size(*v, nh, "axial profile");
 }
 
 void write_with_unit(H5File& f, const std::string& path, const std::vector<double>& v,
@@ -155,6 +161,9 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   const std::vector<std::size_t> grid{nh, nr};
   write_with_unit(f, "/field/omega", o.omega, grid, "sqrt(g/d)");
   write_with_unit(f, "/field/omega_err", o.omega_err, grid, "sqrt(g/d)");
+  write_with_unit(f, "/field/omega_err_fixed", o.omega_err_fixed, grid, "sqrt(g/d)");
+  write_with_unit(f, "/field/omega_tau_int", o.omega_tau_int, grid, "tau");
+  write_with_unit(f, "/field/omega_plateau", o.omega_plateau, grid, "1");
   write_with_unit(f, "/field/count", o.count, grid, "grains per sample");
   write_with_unit(f, "/field/packing_fraction", o.packing_fraction, grid, "1");
 
@@ -164,6 +173,9 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   write_with_unit(f, "/profiles/surface/r_centers", centres(o.r_edges), {nr}, "d");
   write_with_unit(f, "/profiles/surface/omega", o.surface_omega, {nr}, "sqrt(g/d)");
   write_with_unit(f, "/profiles/surface/omega_err", o.surface_err, {nr}, "sqrt(g/d)");
+  write_with_unit(f, "/profiles/surface/omega_err_fixed", o.surface_err_fixed, {nr}, "sqrt(g/d)");
+  write_with_unit(f, "/profiles/surface/tau_int", o.surface_tau_int, {nr}, "tau");
+  write_with_unit(f, "/profiles/surface/plateau", o.surface_plateau, {nr}, "1");
   write_with_unit(f, "/profiles/surface/count", o.surface_count, {nr}, "grains per sample");
 
   f.create_group("/profiles/axial");
@@ -171,6 +183,9 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   write_with_unit(f, "/profiles/axial/h_centers", centres(o.h_edges), {nh}, "d");
   write_with_unit(f, "/profiles/axial/omega", o.axial_omega, {nh}, "sqrt(g/d)");
   write_with_unit(f, "/profiles/axial/omega_err", o.axial_err, {nh}, "sqrt(g/d)");
+  write_with_unit(f, "/profiles/axial/omega_err_fixed", o.axial_err_fixed, {nh}, "sqrt(g/d)");
+  write_with_unit(f, "/profiles/axial/tau_int", o.axial_tau_int, {nh}, "tau");
+  write_with_unit(f, "/profiles/axial/plateau", o.axial_plateau, {nh}, "1");
   write_with_unit(f, "/profiles/axial/count", o.axial_count, {nh}, "grains per sample");
 
   f.create_group("/packing");
@@ -183,10 +198,14 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   f.create_group("/drive");
   f.set_attribute("/drive", "torque", o.drive_torque);
   f.set_attribute("/drive", "torque_err", o.drive_torque_err);
+  f.set_attribute("/drive", "torque_err_fixed", o.drive_torque_err_fixed);
+  f.set_attribute("/drive", "torque_tau_int", o.drive_torque_tau_int);
+  f.set_attribute("/drive", "torque_plateau", o.drive_torque_plateau);
 
   f.create_group("/measurement");
   f.set_attribute("/measurement", "samples", static_cast<std::int64_t>(o.samples));
   f.set_attribute("/measurement", "blocks", static_cast<std::int64_t>(o.blocks));
+  f.set_attribute("/measurement", "sample_interval", o.sample_interval);
 
   f.create_group("/timing");
   for (std::size_t k = 0; k < r.stages.size(); ++k) {
@@ -233,9 +252,14 @@ RunFileData read_run_file(const std::filesystem::path& path) {
     throw std::runtime_error("read_run_file: " + path.string() + " is not a " + kFormat + " file");
   RunFileData d;
   d.format_version = f.read_attribute_int64("/", "format_version");
+  if (d.format_version < kFormatVersion)
+    throw std::runtime_error("read_run_file: " + path.string() + " has format_version " +
+                             std::to_string(d.format_version) + ": written by an older shear3d, re-run it (format " +
+                             std::to_string(kFormatVersion) + " adds the blocking-analysis errors and correlation times)");
   if (d.format_version != kFormatVersion)
     throw std::runtime_error("read_run_file: " + path.string() + " has format_version " +
-                             std::to_string(d.format_version) + ", this build reads " + std::to_string(kFormatVersion));
+                             std::to_string(d.format_version) + ", this build reads " + std::to_string(kFormatVersion) +
+                             " (written by a newer shear3d?)");
   d.code_revision = f.read_attribute_string("/", "code_revision");
   d.seed = f.read_attribute_uint64("/", "seed");
   d.run_id = f.read_attribute_string("/", "run_id");
@@ -252,6 +276,9 @@ RunFileData read_run_file(const std::filesystem::path& path) {
   d.n_h = d.h_edges.size() - 1;
   d.omega = read_grid(f, "/field/omega", d.n_h, d.n_r);
   d.omega_err = read_grid(f, "/field/omega_err", d.n_h, d.n_r);
+  d.omega_err_fixed = read_grid(f, "/field/omega_err_fixed", d.n_h, d.n_r);
+  d.omega_tau_int = read_grid(f, "/field/omega_tau_int", d.n_h, d.n_r);
+  d.omega_plateau = read_grid(f, "/field/omega_plateau", d.n_h, d.n_r);
   d.count = read_grid(f, "/field/count", d.n_h, d.n_r);
   d.packing_fraction = read_grid(f, "/field/packing_fraction", d.n_h, d.n_r);
 
@@ -260,6 +287,9 @@ RunFileData read_run_file(const std::filesystem::path& path) {
     p.centers = read_vector(f, g + "/" + centres_name, n);
     p.omega = read_vector(f, g + "/omega", n);
     p.omega_err = read_vector(f, g + "/omega_err", n);
+    p.omega_err_fixed = read_vector(f, g + "/omega_err_fixed", n);
+    p.tau_int = read_vector(f, g + "/tau_int", n);
+    p.plateau = read_vector(f, g + "/plateau", n);
     p.count = read_vector(f, g + "/count", n);
     return p;
   };
@@ -272,8 +302,12 @@ RunFileData read_run_file(const std::filesystem::path& path) {
 
   d.drive_torque = f.read_attribute_double("/drive", "torque");
   d.drive_torque_err = f.read_attribute_double("/drive", "torque_err");
+  d.drive_torque_err_fixed = f.read_attribute_double("/drive", "torque_err_fixed");
+  d.drive_torque_tau_int = f.read_attribute_double("/drive", "torque_tau_int");
+  d.drive_torque_plateau = f.read_attribute_double("/drive", "torque_plateau");
   d.samples = static_cast<long>(f.read_attribute_int64("/measurement", "samples"));
   d.blocks = static_cast<long>(f.read_attribute_int64("/measurement", "blocks"));
+  d.sample_interval = f.read_attribute_double("/measurement", "sample_interval");
   return d;
 }
 

@@ -2,9 +2,16 @@
 // needed to reproduce and judge them. Written atomically (temp file + rename), so a file at the final
 // path is always complete. Reduced units throughout: d (length), m, g; sqrt(d/g) (time tau).
 //
-// Layout (format "shear3d-run", format_version 1). Arrays are float64, [n_h][n_r] is row-major with
+// Layout (format "shear3d-run", format_version 2). Arrays are float64, [n_h][n_r] is row-major with
 // one row per height bin; empty bins hold NaN. Integers are int64 unless noted.
-//   /                  attrs  format = "shear3d-run", format_version = 1, code_revision, seed (uint64),
+// Errors: `*_err` is the standard error from the blocking analysis (engine/measure/blocking.hpp), per bin at
+// the block length where the blocked error stops growing; `*_err_fixed` the one from protocol.blocks fixed
+// blocks (the estimate before format 2, kept for comparison: too small where a bin's correlation time is
+// not much shorter than a block). `*tau_int` is the integrated autocorrelation time (tau) in the convention
+// var(mean) = 2 tau_int var(sample) / T over the averaging time T (white noise: sample_interval / 2);
+// `*plateau` 1 where the blocking found its plateau, 0 where not (its error is then the largest blocked one,
+// and tau_int a lower bound) or the bin is empty. Format 1 files are refused (re-run them).
+//   /                  attrs  format = "shear3d-run", format_version = 2, code_revision, seed (uint64),
 //                             started_utc, finished_utc (ISO 8601 strings), wall_s (s, whole run),
 //                             particle_steps_per_s (driven stages), effects (active physics),
 //                             command_line, neighbor_builds, resumed_from_step (-1: not resumed),
@@ -24,19 +31,25 @@
 //   /bins/r_edges      [n_r + 1] radial bin edges, d
 //   /bins/h_edges      [n_h + 1] height bin edges, d, from the top of the bottom layer
 //   /field/omega       [n_h][n_r] azimuthal angular velocity, unit "sqrt(g/d)"
-//   /field/omega_err   [n_h][n_r] its block-average standard error, "sqrt(g/d)"
+//   /field/omega_err   [n_h][n_r] its standard error (blocking), "sqrt(g/d)"
+//   /field/omega_err_fixed [n_h][n_r] its standard error from the fixed blocks, "sqrt(g/d)"
+//   /field/omega_tau_int [n_h][n_r] integrated autocorrelation time, "tau"
+//   /field/omega_plateau [n_h][n_r] 1/0, "1"
 //   /field/count       [n_h][n_r] mean grains per bin per sample, "grains per sample"
 //   /field/packing_fraction [n_h][n_r] centre-counted, "1"
 //   /profiles/surface  attrs surface_height (top of the surface layer: min(H, highest centre), d),
 //                            surface_depth (d): the layer is [surface_height - surface_depth, surface_height]
-//                      r_centers [n_r] (d), omega, omega_err [n_r] (sqrt(g/d)), count [n_r]
+//                      r_centers [n_r] (d), omega, omega_err, omega_err_fixed [n_r] (sqrt(g/d)),
+//                      tau_int [n_r] (tau), plateau [n_r] (1), count [n_r]
 //   /profiles/axial    attrs axis_radius (d)
-//                      h_centers [n_h] (d), omega, omega_err [n_h] (sqrt(g/d)), count [n_h]
+//                      h_centers [n_h] (d), omega, omega_err, omega_err_fixed [n_h] (sqrt(g/d)),
+//                      tau_int [n_h] (tau), plateau [n_h] (1), count [n_h]
 //   /packing           attrs mobile, frozen, bulk_fraction (1), surface_height (H_s = grain volume /
 //                            (bulk fraction x cell area), d; rough in packs a few grains deep), top_centre (d)
 //   /settle            attrs time (tau), ke_per_grain (m g d)
-//   /drive             attrs torque, torque_err (m g d, on the rotating disk)
-//   /measurement       attrs samples, blocks
+//   /drive             attrs torque, torque_err, torque_err_fixed (m g d, on the rotating disk),
+//                            torque_tau_int (tau), torque_plateau (1/0)
+//   /measurement       attrs samples, blocks (the fixed ones), sample_interval (tau, as stepped)
 //   /timing/<stage>    attrs index (stage order), steps, wall_s (s), particle_steps_per_s;
 //                      '/' in a stage name becomes '_'
 // Every dataset carries a `unit` attribute.
@@ -65,6 +78,8 @@ void write_run_file(const std::filesystem::path& path, const scene::CellRunResul
 struct RunProfile {
   std::vector<double> centers;  // r (surface) or h (axial) bin centres, d
   std::vector<double> omega, omega_err, count;
+  std::vector<double> omega_err_fixed;  // the fixed-block error, for comparison
+  std::vector<double> tau_int, plateau; // tau; 1/0
 };
 
 // What figure code needs back from a run file.
@@ -77,16 +92,20 @@ struct RunFileData {
   std::vector<double> r_edges, h_edges;
   std::size_t n_r = 0, n_h = 0;
   std::vector<double> omega, omega_err, count, packing_fraction;  // [h][r] flattened, row = height bin
+  std::vector<double> omega_err_fixed, omega_tau_int, omega_plateau;  // [h][r]
   RunProfile surface, axial;
   double surface_depth = 0.0, axis_radius = 0.0;
   scene::PackingStats packing;
-  double drive_torque = 0.0, drive_torque_err = 0.0;
+  double drive_torque = 0.0, drive_torque_err = 0.0, drive_torque_err_fixed = 0.0, drive_torque_tau_int = 0.0;
+  double drive_torque_plateau = 0.0;
   long samples = 0, blocks = 0;
+  double sample_interval = 0.0;  // tau
   std::string run_id, initial;
   double wall_s = 0.0;
 };
 
-// Throws std::runtime_error if the file is not a shear3d run file of a supported version.
+// Throws std::runtime_error if the file is not a shear3d run file of this version (a format 1 file: "written
+// by an older shear3d, re-run it").
 RunFileData read_run_file(const std::filesystem::path& path);
 
 }  // namespace dem::io

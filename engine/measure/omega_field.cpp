@@ -8,11 +8,12 @@
 
 namespace dem::measure {
 
-OmegaField::OmegaField(OmegaGrid grid, long samples_per_block)
+OmegaField::OmegaField(OmegaGrid grid, long samples_per_block, double sample_interval)
     : grid_(grid),
       nr_(std::max(1, static_cast<int>(std::ceil(grid.r_max / grid.dr - 1e-9)))),
       nh_(std::max(1, static_cast<int>(std::ceil(grid.h_max / grid.dh - 1e-9)))),
-      samples_per_block_(std::max(1L, samples_per_block)) {
+      samples_per_block_(std::max(1L, samples_per_block)),
+      sample_interval_(sample_interval) {
   const auto n_field = static_cast<std::size_t>(nr_) * static_cast<std::size_t>(nh_);
   field_.resize(n_field);
   surface_.resize(static_cast<std::size_t>(nr_));
@@ -60,6 +61,7 @@ void OmegaField::observe(const Simulation& sim) {
     if (p.family[i] == Family::frozen_rotating) tz += p.x[i].x * p.f[i].y - p.x[i].y * p.f[i].x + p.t[i].z;
   torque_.add(0, tz, 1.0);
 
+  for (auto* acc : {&field_, &surface_, &axial_, &torque_}) acc->end_sample();
   if (++samples_ % samples_per_block_ == 0)
     for (auto* acc : {&field_, &surface_, &axial_, &torque_}) acc->end_block();
 }
@@ -82,6 +84,12 @@ void OmegaField::restore(const State& s) {
 }
 
 OmegaResult OmegaField::result() const {
+  // tau_int = g dt / 2: var(mean) = g var / n = 2 tau_int var / (n dt).
+  const auto tau_int = [&](const std::vector<double>& g) {
+    std::vector<double> t(g.size());
+    for (std::size_t b = 0; b < g.size(); ++b) t[b] = 0.5 * g[b] * sample_interval_;
+    return t;
+  };
   OmegaResult out;
   out.samples = samples_;
   out.blocks = static_cast<long>(field_.blocks());
@@ -89,8 +97,12 @@ OmegaResult OmegaField::result() const {
   for (int k = 0; k <= nr_; ++k) out.r_edges.push_back(std::min(k * grid_.dr, grid_.r_max));
   for (int k = 0; k <= nh_; ++k) out.h_edges.push_back(k * grid_.dh);
   const auto f = field_.result();
+  out.sample_interval = sample_interval_;
   out.omega = f.mean;
   out.omega_err = f.error;
+  out.omega_err_fixed = f.error_fixed;
+  out.omega_tau_int = tau_int(f.inefficiency);
+  out.omega_plateau = f.plateau;
   const double per_sample = samples_ > 0 ? 1.0 / static_cast<double>(samples_) : 0.0;
   out.count.resize(field_count_.size());
   out.packing_fraction.resize(field_count_.size());
@@ -105,15 +117,24 @@ OmegaResult OmegaField::result() const {
   const auto s = surface_.result();
   out.surface_omega = s.mean;
   out.surface_err = s.error;
+  out.surface_err_fixed = s.error_fixed;
+  out.surface_tau_int = tau_int(s.inefficiency);
+  out.surface_plateau = s.plateau;
   for (double c : surface_count_) out.surface_count.push_back(c * per_sample);
   const auto a = axial_.result();
   out.axial_omega = a.mean;
   out.axial_err = a.error;
+  out.axial_err_fixed = a.error_fixed;
+  out.axial_tau_int = tau_int(a.inefficiency);
+  out.axial_plateau = a.plateau;
   for (double c : axial_count_) out.axial_count.push_back(c * per_sample);
   const auto t = torque_.result();
   out.surface_height = grid_.surface_height;
   out.drive_torque = t.mean[0];
   out.drive_torque_err = t.error[0];
+  out.drive_torque_err_fixed = t.error_fixed[0];
+  out.drive_torque_tau_int = tau_int(t.inefficiency)[0];
+  out.drive_torque_plateau = t.plateau[0];
   return out;
 }
 

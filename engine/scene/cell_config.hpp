@@ -40,7 +40,7 @@ struct CellConfig {
   double transient_time = 20.0;             // tau of driven flow discarded before averaging
   double average_time = 50.0;               // tau of averaging
   double sample_interval = 0.1;             // tau between samples
-  int blocks = 10;                          // blocks for the error estimate
+  int blocks = 10;                          // equal blocks of the fixed-block error (kept for comparison)
   double checkpoint_interval = 10.0;        // tau between checkpoints of the driven stages; 0: none
   // measurement
   double bin_dr = 0.5, bin_dh = 0.5;        // d

@@ -152,7 +152,8 @@ void run_until(Simulation& sim, long end, const CheckpointHooks& hooks, const st
 
 CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const SnapshotFn& snapshot,
                        const CheckpointHooks& hooks, const CellStart* start, Domain* domain) {
-  if (c.blocks < 2) throw InputError("measurement needs at least 2 blocks for an error estimate");
+  // protocol.blocks: the fixed blocks of the earlier error estimate, kept beside the blocking analysis.
+  if (c.blocks < 2) throw InputError("measurement needs at least 2 blocks for the fixed-block error estimate");
   CellRunResult out;
   out.config = c;
   const auto t_all = Clock::now();
@@ -187,7 +188,8 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     average_end = transient_end + average_steps;
   }
   out.effects = sim->forces().describe() + (c.omega != 0.0 ? ", rotating bottom" : "");
-  measure::OmegaField field(omega_grid(c, out.packing), samples_per_block);
+  // The sampling interval as stepped (a whole number of steps), for the correlation times.
+  measure::OmegaField field(omega_grid(c, out.packing), samples_per_block, static_cast<double>(sample_every) * c.dt);
   auto state = [&](const char* stage) {
     return [&, stage] {
       CellCheckpoint k{stage, sim->capture(), out.packing, out.settle, transient_end, average_end, {}};

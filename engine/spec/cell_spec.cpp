@@ -145,7 +145,7 @@ const std::vector<KeyDef>& keys() {
       0.0, kInf, true);
     R("protocol", "sample_interval", "tau", "time between samples",
       [](Values& v) -> double& { return v.cell.sample_interval; }, 0.0, kInf, true);
-    t.push_back({"protocol", "blocks", Kind::integer, "-", "averaging blocks for the error estimate (>= 2)", {},
+    t.push_back({"protocol", "blocks", Kind::integer, "-", "equal blocks of the fixed-block error kept for comparison (*_err_fixed); the reported errors come from the blocking analysis (>= 2)", {},
                  [](Values& v) -> int& { return v.cell.blocks; }, {}, {}, 2, 1e6});
     R("protocol", "checkpoint_interval", "tau", "checkpoints of the driven stages every (0: none); a repeated run resumes",
       [](Values& v) -> double& { return v.cell.checkpoint_interval; }, 0.0, kInf, false);
@@ -503,6 +503,10 @@ std::string resolved_text(const Values& v, bool (*want)(const KeyDef&) = nullptr
 // changed summation order, say), so that runs, packs and checkpoints of the old arithmetic are not
 // reused or resumed as if they were this code's. 2: contacts in batches, gravity summed first.
 constexpr const char* kStepArithmetic = "\n[engine]\nstep_arithmetic = 2\n";
+// Enters every run id (not the pack id): bump it when a run measures or records its fields differently
+// for the same spec, so that older run.h5 files are not reused as this code's. 2: errors by blocking
+// analysis, correlation times recorded.
+constexpr const char* kMeasurement = "\n[engine]\nmeasurement = 2\n";
 
 // FNV-1a, 64 bit (Fowler, Noll, Vo): deterministic everywhere, enough to tell specs apart.
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 0xcbf29ce484222325ULL) {
@@ -596,7 +600,7 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
   r.source = source;
   const auto at = applied.set_keys.count("initial.file") ? applied.set_keys.at("initial.file").where : name + ":1:1";
   r.run_id = hex16(fnv1a(resolved_text(c, [](const KeyDef& k) { return k.affects.result; }) + initial_identity(c, at) +
-                         kStepArithmetic));
+                         kStepArithmetic + kMeasurement));
   // The pack is the same cell settled at pack_height: its identity is the pack keys plus that height.
   r.pack_id = hex16(fnv1a(resolved_text(c, [](const KeyDef& k) { return k.affects.pack; }) +
                           "\n[pack]\nheight = " + format_real(c.initial.pack_height) + "\n" + kStepArithmetic));

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/h5_file.hpp"
 #include "io/run_file.hpp"
 #include "io/snapshot_writer.hpp"
@@ -162,17 +163,30 @@ dem::scene::CellRunResult synthetic_result() {
   // Row = height bin. NaN for empty bins; also -0, inf, a denormal and 1/3 to catch any conversion.
   o.omega = {0.014, 0.01 / 3.0, kNaN, -0.0, std::numeric_limits<double>::denorm_min(), kNaN};
   o.omega_err = {1e-4, 2e-4, kNaN, 3e-4, kInf, kNaN};
+  o.omega_err_fixed = {0.5e-4, 1.5e-4, kNaN, 2.5e-4, 1.0 / 3.0, kNaN};
+  o.omega_tau_int = {0.05, 1.25, kNaN, 7.5, -0.0, kNaN};
+  o.omega_plateau = {1.0, 0.0, 0.0, 1.0, 1.0, 0.0};
   o.count = {4.5, 3.25, 0.0, 2.0, 1.0, 0.0};
   o.packing_fraction = {0.58, 0.57, 0.0, 0.59, 0.6, 0.0};
   o.surface_omega = {0.013, kNaN, 0.001};
   o.surface_err = {1e-5, kNaN, 2e-5};
+  o.surface_err_fixed = {0.75e-5, kNaN, 1.25e-5};
+  o.surface_tau_int = {2.5, kNaN, 0.125};
+  o.surface_plateau = {1.0, 0.0, 0.0};
   o.surface_count = {1.5, 0.0, 2.5};
   o.surface_height = 4.25;
   o.axial_omega = {0.014, kNaN};
   o.axial_err = {3e-5, kNaN};
+  o.axial_err_fixed = {2e-5, kNaN};
+  o.axial_tau_int = {3.75, kNaN};
+  o.axial_plateau = {0.0, 0.0};
   o.axial_count = {0.75, 0.0};
   o.drive_torque = -12.5;
   o.drive_torque_err = 0.125;
+  o.drive_torque_err_fixed = 0.0625;
+  o.drive_torque_tau_int = 0.375;
+  o.drive_torque_plateau = 1.0;
+  o.sample_interval = 0.1;
   o.samples = 500;
   o.blocks = 10;
   r.packing = {1234, 321, 0.585, 3.875, 4.4375};
@@ -197,7 +211,7 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   dem::io::write_run_file(path, r, meta);
   const auto d = dem::io::read_run_file(path);
 
-  EXPECT_EQ(d.format_version, 1);
+  EXPECT_EQ(d.format_version, 2);
   EXPECT_EQ(d.code_revision, meta.code_revision);
   EXPECT_EQ(d.seed, kSeed);
   EXPECT_EQ(d.spec_text, meta.spec_text);
@@ -207,16 +221,25 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   EXPECT_TRUE(same_bits(d.h_edges, r.omega.h_edges));
   EXPECT_TRUE(same_bits(d.omega, r.omega.omega));
   EXPECT_TRUE(same_bits(d.omega_err, r.omega.omega_err));
+  EXPECT_TRUE(same_bits(d.omega_err_fixed, r.omega.omega_err_fixed));
+  EXPECT_TRUE(same_bits(d.omega_tau_int, r.omega.omega_tau_int));
+  EXPECT_TRUE(same_bits(d.omega_plateau, r.omega.omega_plateau));
   EXPECT_TRUE(same_bits(d.count, r.omega.count));
   EXPECT_TRUE(same_bits(d.packing_fraction, r.omega.packing_fraction));
   EXPECT_TRUE(std::isnan(d.omega[2]) && std::isnan(d.omega[5]));
   EXPECT_TRUE(same_bits(d.surface.centers, {0.25, 0.75, 1.25}));
   EXPECT_TRUE(same_bits(d.surface.omega, r.omega.surface_omega));
   EXPECT_TRUE(same_bits(d.surface.omega_err, r.omega.surface_err));
+  EXPECT_TRUE(same_bits(d.surface.omega_err_fixed, r.omega.surface_err_fixed));
+  EXPECT_TRUE(same_bits(d.surface.tau_int, r.omega.surface_tau_int));
+  EXPECT_TRUE(same_bits(d.surface.plateau, r.omega.surface_plateau));
   EXPECT_TRUE(same_bits(d.surface.count, r.omega.surface_count));
   EXPECT_TRUE(same_bits(d.axial.centers, {0.25, 0.75}));
   EXPECT_TRUE(same_bits(d.axial.omega, r.omega.axial_omega));
   EXPECT_TRUE(same_bits(d.axial.omega_err, r.omega.axial_err));
+  EXPECT_TRUE(same_bits(d.axial.omega_err_fixed, r.omega.axial_err_fixed));
+  EXPECT_TRUE(same_bits(d.axial.tau_int, r.omega.axial_tau_int));
+  EXPECT_TRUE(same_bits(d.axial.plateau, r.omega.axial_plateau));
   EXPECT_TRUE(same_bits(d.axial.count, r.omega.axial_count));
   EXPECT_EQ(d.surface_depth, r.config.surface_depth);
   EXPECT_EQ(d.axis_radius, r.config.axis_radius);
@@ -227,6 +250,10 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   EXPECT_EQ(d.packing.top_centre, r.packing.top_centre);
   EXPECT_EQ(d.drive_torque, r.omega.drive_torque);
   EXPECT_EQ(d.drive_torque_err, r.omega.drive_torque_err);
+  EXPECT_EQ(d.drive_torque_err_fixed, r.omega.drive_torque_err_fixed);
+  EXPECT_EQ(d.drive_torque_tau_int, r.omega.drive_torque_tau_int);
+  EXPECT_EQ(d.drive_torque_plateau, r.omega.drive_torque_plateau);
+  EXPECT_EQ(d.sample_interval, 0.1);
   EXPECT_EQ(d.samples, 500);
   EXPECT_EQ(d.blocks, 10);
 
@@ -256,7 +283,7 @@ TEST_F(IoTest, RunFileLayoutSeenThroughRawHdf5) {
   std::size_t size = 0;
   EXPECT_EQ(raw_attr_string(file.id, "/", "format", &size), "shear3d-run");
   EXPECT_EQ(size, std::string("shear3d-run").size() + 1);  // strlen + 1: the NUL is stored
-  EXPECT_EQ(raw_attr<long long>(file.id, "/", "format_version", H5T_NATIVE_LLONG), 1);
+  EXPECT_EQ(raw_attr<long long>(file.id, "/", "format_version", H5T_NATIVE_LLONG), 2);
   EXPECT_EQ(raw_attr<unsigned long long>(file.id, "/", "seed", H5T_NATIVE_ULLONG), kSeed);
   EXPECT_EQ(raw_attr<long long>(file.id, "/", "neighbor_builds", H5T_NATIVE_LLONG), 4321);
   EXPECT_EQ(raw_attr_string(file.id, "/", "effects"), r.effects);
@@ -270,6 +297,26 @@ TEST_F(IoTest, RunFileLayoutSeenThroughRawHdf5) {
   EXPECT_EQ(raw_attr_string(file.id, "/field/omega", "unit"), "sqrt(g/d)");
   EXPECT_EQ(raw_attr_string(file.id, "/field/count", "unit"), "grains per sample");
   EXPECT_EQ(raw_attr_string(file.id, "/field/packing_fraction", "unit"), "1");
+  // The errors of both estimates, the correlation times and the plateau flags, with their units.
+  for (const char* path : {"/field/omega_err", "/field/omega_err_fixed", "/field/omega_tau_int", "/field/omega_plateau"})
+    EXPECT_EQ(raw_dims(file.id, path), (std::vector<hsize_t>{kNh, kNr})) << path;
+  EXPECT_TRUE(same_bits(raw_doubles(file.id, "/field/omega_err_fixed"), r.omega.omega_err_fixed));
+  EXPECT_TRUE(same_bits(raw_doubles(file.id, "/field/omega_tau_int"), r.omega.omega_tau_int));
+  EXPECT_TRUE(same_bits(raw_doubles(file.id, "/field/omega_plateau"), r.omega.omega_plateau));
+  EXPECT_TRUE(same_bits(raw_doubles(file.id, "/profiles/surface/tau_int"), r.omega.surface_tau_int));
+  EXPECT_TRUE(same_bits(raw_doubles(file.id, "/profiles/axial/omega_err_fixed"), r.omega.axial_err_fixed));
+  EXPECT_TRUE(same_bits(raw_doubles(file.id, "/profiles/axial/plateau"), r.omega.axial_plateau));
+  for (const char* path : {"/field/omega_err", "/field/omega_err_fixed", "/profiles/surface/omega_err_fixed",
+                           "/profiles/axial/omega_err_fixed"})
+    EXPECT_EQ(raw_attr_string(file.id, path, "unit"), "sqrt(g/d)") << path;
+  for (const char* path : {"/field/omega_tau_int", "/profiles/surface/tau_int", "/profiles/axial/tau_int"})
+    EXPECT_EQ(raw_attr_string(file.id, path, "unit"), "tau") << path;
+  for (const char* path : {"/field/omega_plateau", "/profiles/surface/plateau", "/profiles/axial/plateau"})
+    EXPECT_EQ(raw_attr_string(file.id, path, "unit"), "1") << path;
+  EXPECT_EQ(raw_attr<double>(file.id, "/drive", "torque_err", H5T_NATIVE_DOUBLE), 0.125);
+  EXPECT_EQ(raw_attr<double>(file.id, "/drive", "torque_err_fixed", H5T_NATIVE_DOUBLE), 0.0625);
+  EXPECT_EQ(raw_attr<double>(file.id, "/drive", "torque_tau_int", H5T_NATIVE_DOUBLE), 0.375);
+  EXPECT_EQ(raw_attr<double>(file.id, "/measurement", "sample_interval", H5T_NATIVE_DOUBLE), 0.1);
 
   EXPECT_EQ(raw_attr<double>(file.id, "/parameters", "k_n", H5T_NATIVE_DOUBLE), 1.25e5);
   EXPECT_EQ(raw_attr<double>(file.id, "/parameters", "split_radius", H5T_NATIVE_DOUBLE), 7.5);
@@ -286,6 +333,60 @@ TEST_F(IoTest, RunFileLayoutSeenThroughRawHdf5) {
   EXPECT_EQ(raw_attr<long long>(file.id, "/timing/transient", "steps", H5T_NATIVE_LLONG), 200000);
   EXPECT_EQ(raw_attr<long long>(file.id, "/timing/average", "index", H5T_NATIVE_LLONG), 2);
   EXPECT_EQ(raw_attr<double>(file.id, "/timing/build+settle", "wall_s", H5T_NATIVE_DOUBLE), 10.5);
+}
+
+TEST_F(IoTest, RunFileOfFormatOneIsRefusedWithAReRunHint) {
+  // A format 1 file (fixed-block errors only) must not be read as if it had the blocking errors.
+  const fs::path path = dir_ / "run.h5";
+  dem::io::write_run_file(path, synthetic_result(), synthetic_meta());
+  {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    Raw file{H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+    ASSERT_GE(file.id, 0);
+    Raw a{H5Aopen_by_name(file.id, "/", "format_version", H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+    const long long one = 1;
+    ASSERT_GE(H5Awrite(a.id, H5T_NATIVE_LLONG, &one), 0);
+  }
+  try {
+    (void)dem::io::read_run_file(path);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("written by an older shear3d, re-run it"), std::string::npos) << m;
+    EXPECT_NE(m.find("format_version 1"), std::string::npos) << m;
+  }
+}
+
+TEST_F(IoTest, AveragingCheckpointOfAnOlderShear3dIsRefused) {
+  // A mid-average checkpoint without the blocking accumulators (no /field/accumulators: an older
+  // shear3d) cannot be continued: reading it fails, and a run then starts afresh as for any unreadable
+  // checkpoint. One outside the averaging stage (a transient checkpoint, a pack) still reads.
+  dem::scene::CellCheckpoint k;
+  k.field.field.blocking.shift = {0.5};
+  k.field.field.blocking.shift_set = {1};
+  for (const char* stage : {"average", "transient"}) {
+    k.stage = stage;
+    const fs::path file = dir_ / (std::string(stage) + ".h5");
+    dem::io::write_cell_checkpoint(file, k);
+    const auto back = dem::io::read_cell_checkpoint(file);
+    EXPECT_TRUE(same_bits(back.field.field.blocking.shift, {0.5}));
+    {
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      Raw f{H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+      ASSERT_GE(f.id, 0);
+      ASSERT_GE(H5Adelete_by_name(f.id, "/field", "accumulators", H5P_DEFAULT), 0);
+    }
+    if (k.stage == "average") {
+      try {
+        (void)dem::io::read_cell_checkpoint(file);
+        ADD_FAILURE() << "no exception";
+      } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("older shear3d"), std::string::npos) << e.what();
+      }
+    } else {
+      EXPECT_NO_THROW((void)dem::io::read_cell_checkpoint(file));
+    }
+  }
 }
 
 TEST_F(IoTest, RunFileWriteLeavesNoTempAndReplacesAnOldFile) {

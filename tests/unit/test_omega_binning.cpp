@@ -1,4 +1,5 @@
-// The omega(r, h) estimator sum (r x v)_z / sum r^2 on imposed velocity fields, and the block error.
+// The omega(r, h) estimator sum (r x v)_z / sum r^2 on imposed velocity fields, and the block errors
+// (the blocking analysis itself: test_blocking.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -150,8 +151,11 @@ TEST(OmegaBinning, HeightBinsAndPackingFractionPerBin) {
 }
 
 TEST(BlockAverage, ErrorMatchesTheSpreadOfIndependentBlocks) {
-  // Blocks of independent noise with std s: the standard error must be s / sqrt(B). With B = 800 the
-  // estimate itself scatters by 1/sqrt(2B) = 2.5%; 10% is four of those.
+  // Blocks (of one sample each) of independent noise with std s: both standard errors must be
+  // s / sqrt(B). With B = 800 the fixed-block estimate scatters by 1/sqrt(2B) = 2.5%: 10% is 4 of those.
+  // The blocking one is taken where B_k^3 > 2 * 800 (SE_k/SE_0)^4, for white noise from B_k = 16 (50
+  // blocks, scatter 1/sqrt(2 * 49) = 10%) or 32 (25 blocks, 14%): 35% is 2.5 sigma at worst (white noise
+  // at length: test_blocking).
   Rng rng(3);
   const int blocks = 800;
   const double s = 0.2;
@@ -160,23 +164,56 @@ TEST(BlockAverage, ErrorMatchesTheSpreadOfIndependentBlocks) {
     // q = 1 + s * (uniform noise of unit variance)
     const double q = 1.0 + s * std::sqrt(12.0) * (rng.uniform() - 0.5);
     acc.add(0, q * 3.0, 3.0);
+    acc.end_sample();
     acc.end_block();
   }
   const auto res = acc.result();
   EXPECT_NEAR(res.mean[0], 1.0, 4 * s / std::sqrt(blocks));
-  EXPECT_CLOSE_REL(res.error[0], s / std::sqrt(blocks), 0.10);
+  EXPECT_CLOSE_REL(res.error_fixed[0], s / std::sqrt(blocks), 0.10);
+  dem::test::report("blocking SE of 800 independent samples", res.error[0], s / std::sqrt(blocks));
+  EXPECT_CLOSE_REL(res.error[0], s / std::sqrt(blocks), 0.35);
+  EXPECT_EQ(res.plateau[0], 1.0);
 }
 
 TEST(BlockAverage, EmptyBinsAreNaNNotZero) {
   measure::BlockRatio acc(2);
-  acc.add(0, 1.0, 2.0);
-  acc.end_block();
-  acc.add(0, 1.0, 2.0);
-  acc.end_block();
+  for (int k = 0; k < 4; ++k) {
+    acc.add(0, 1.0, 2.0);
+    acc.end_sample();
+    acc.end_block();
+  }
   const auto res = acc.result();
   EXPECT_DOUBLE_EQ(res.mean[0], 0.5);
+  EXPECT_EQ(res.error[0], 0.0);  // a constant ratio: no spread at any level
   EXPECT_TRUE(std::isnan(res.mean[1]));
   EXPECT_TRUE(std::isnan(res.error[1]));
+  EXPECT_TRUE(std::isnan(res.error_fixed[1]));
+  EXPECT_TRUE(std::isnan(res.inefficiency[1]));
+  EXPECT_EQ(res.plateau[1], 0.0);
+}
+
+TEST(BlockAverage, MeanKeepsTheBitsOfTheFixedBlockSums) {
+  // The mean is sum num / sum den over the fixed blocks, summed grain by grain as before the blocking
+  // analysis: the blocking tree (fed per sample) must not change a bit of it.
+  Rng rng(11);
+  measure::BlockRatio acc(3);
+  std::vector<double> block_num(3, 0.0), block_den(3, 0.0), total_num(3, 0.0), total_den(3, 0.0);
+  for (int sample = 1; sample <= 60; ++sample) {
+    for (int grain = 0; grain < 7; ++grain) {
+      const std::size_t b = static_cast<std::size_t>(grain % 3);
+      const double n = rng.uniform(-1.0, 1.0) / 3.0, d = rng.uniform(0.1, 2.0) / 7.0;
+      acc.add(b, n, d);
+      block_num[b] += n;
+      block_den[b] += d;
+    }
+    acc.end_sample();
+    if (sample % 6 == 0) {
+      acc.end_block();
+      for (std::size_t b = 0; b < 3; ++b) total_num[b] += block_num[b], total_den[b] += block_den[b], block_num[b] = block_den[b] = 0.0;
+    }
+  }
+  const auto res = acc.result();
+  for (std::size_t b = 0; b < 3; ++b) EXPECT_EQ(res.mean[b], total_num[b] / total_den[b]);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 
+#include <cmath>
 #include <filesystem>
 
 #include "io/checkpoint.hpp"
@@ -17,6 +18,27 @@ namespace dem {
 namespace {
 
 using test::same_bits;
+
+// Every field of two results, bit for bit.
+void expect_same_result(const measure::OmegaResult& a, const measure::OmegaResult& b) {
+  EXPECT_TRUE(same_bits(a.omega, b.omega));
+  EXPECT_TRUE(same_bits(a.omega_err, b.omega_err));
+  EXPECT_TRUE(same_bits(a.omega_err_fixed, b.omega_err_fixed));
+  EXPECT_TRUE(same_bits(a.omega_tau_int, b.omega_tau_int));
+  EXPECT_TRUE(same_bits(a.omega_plateau, b.omega_plateau));
+  EXPECT_TRUE(same_bits(a.count, b.count));
+  EXPECT_TRUE(same_bits(a.packing_fraction, b.packing_fraction));
+  EXPECT_TRUE(same_bits(a.surface_omega, b.surface_omega));
+  EXPECT_TRUE(same_bits(a.surface_err, b.surface_err));
+  EXPECT_TRUE(same_bits(a.surface_err_fixed, b.surface_err_fixed));
+  EXPECT_TRUE(same_bits(a.surface_tau_int, b.surface_tau_int));
+  EXPECT_TRUE(same_bits(a.axial_omega, b.axial_omega));
+  EXPECT_TRUE(same_bits(a.axial_err, b.axial_err));
+  EXPECT_TRUE(same_bits(a.axial_tau_int, b.axial_tau_int));
+  EXPECT_EQ(a.samples, b.samples);
+  EXPECT_TRUE(same_bits(std::vector<double>{a.drive_torque, a.drive_torque_err, a.drive_torque_err_fixed, a.drive_torque_tau_int},
+                        std::vector<double>{b.drive_torque, b.drive_torque_err, b.drive_torque_err_fixed, b.drive_torque_tau_int}));
+}
 
 scene::CellConfig small_driven_cell() {
   scene::CellConfig c;
@@ -141,13 +163,21 @@ TEST(Restart, ResumedCellRunGivesTheUninterruptedFieldsBitForBit) {
     SCOPED_TRACE(k->stage);
     EXPECT_EQ(r.resumed_from_step, k->sim.step);
     EXPECT_TRUE(same_bits(plain.omega.omega, r.omega.omega));
-    EXPECT_TRUE(same_bits(plain.omega.omega_err, r.omega.omega_err));
-    EXPECT_TRUE(same_bits(plain.omega.count, r.omega.count));
-    EXPECT_TRUE(same_bits(plain.omega.surface_omega, r.omega.surface_omega));
-    EXPECT_TRUE(same_bits(plain.omega.axial_omega, r.omega.axial_omega));
-    EXPECT_EQ(plain.omega.samples, r.omega.samples);
-    EXPECT_EQ(plain.omega.drive_torque, r.omega.drive_torque);
+    expect_same_result(plain.omega, r.omega);
   }
+  // The averaging accumulators also survive the checkpoint file (every double, the blocking tree included).
+  const auto dir = std::filesystem::temp_directory_path() / ("shear3d_ckpt_avg_" + std::to_string(::getpid()));
+  io::write_cell_checkpoint(dir / "checkpoint.h5", *in_average, "avg");
+  const scene::CellCheckpoint from_file = io::read_cell_checkpoint(dir / "checkpoint.h5");
+  std::filesystem::remove_all(dir);
+  scene::CheckpointHooks resume;
+  resume.resume = &from_file;
+  const scene::CellRunResult r = scene::run_cell(c, {}, {}, resume);
+  SCOPED_TRACE("average, through the checkpoint file");
+  expect_same_result(plain.omega, r.omega);
+  // The run is long enough for the blocking to see several levels.
+  EXPECT_GE(plain.omega.samples, 32);
+  EXPECT_TRUE(std::isfinite(plain.omega.drive_torque_tau_int));
 }
 
 }  // namespace
