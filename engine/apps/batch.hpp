@@ -29,6 +29,9 @@ struct SummaryArgs {
 int plan_command(const PlanArgs& args);
 int figure_command(const std::string& figure_plan);
 int summary_command(const SummaryArgs& args);
+// The realisations of one fill height (RESULTS/plan.json "heights", by label) pooled into
+// RESULTS/ensemble/<label>.json (apps/pool_command.cpp documents the layout).
+int pool_command(const std::string& plan, const std::string& label);
 // RESULTS/summary.json and RESULTS/REPORT.md: the paper's claims against this preset's numbers.
 int report_command(const std::string& plan);
 // Figure regression (apps/regress_command.cpp): a reference from a preset run with several seeds, and a

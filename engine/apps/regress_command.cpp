@@ -1,7 +1,8 @@
-// Figure regression. A reference is made from the same preset run with several seeds: the seed mean of
-// every figure number that is finite in all seeds (per fill height: omega_0, the erf amplitude, R_c, W,
-// a, sigma; and H*) with a tolerance of 8 x sd x sqrt(1 + 1/n) (n seeds, at least 1e-3): another machine's
-// trajectories act like a new seed, and (x - mean)/(sd sqrt(1 + 1/n)) follows Student's t with n - 1
+// Figure regression. A reference is made from the same preset run with several seeds (each a study of
+// study.realisations realisations, pooled): the seed mean of every pooled figure number that is finite
+// in all seeds (per fill height the ensemble means of omega_0, the erf amplitude, R_c, W, a, sigma; and
+// H*) with a tolerance of 8 x sd x sqrt(1 + 1/n) (n seeds, sd the spread of the seeds' ensemble means,
+// at least 1e-3): another machine's trajectories act like a new seed, and (x - mean)/(sd sqrt(1 + 1/n)) follows Student's t with n - 1
 // degrees of freedom, so with n = 5 one quantity fails by chance with probability 0.13% (about 2% for
 // the ~18 quantities together); on this project's Debian 12 stack the results are bitwise the
 // reference seed's. The seed-1 PNGs
@@ -30,30 +31,28 @@ namespace {
 // figure -> quantity -> value, for one results tree; quantities are named "<key>@H=<H/R_s>".
 using Numbers = std::map<std::string, std::map<std::string, double>>;
 
-double get(const nlohmann::json& j, const char* fit, const char* key) {
-  const nlohmann::json* o = &j;
-  if (fit) {
-    if (!j.contains(fit) || j.at(fit).is_null() || !j.at(fit).value("ok", false)) return NAN;
-    o = &j.at(fit);
-  }
-  return o->contains(key) && o->at(key).is_number() ? o->at(key).get<double>() : NAN;
+double mean_of(const nlohmann::json& ensemble, const char* quantity) {
+  const auto& m = ensemble.at("numbers").at(quantity).at("mean");
+  return m.is_number() ? m.get<double>() : NAN;
 }
 
+// The pooled numbers of a results tree: per fill height the ensemble means (RESULTS/ensemble/*.json),
+// and H* of the Fig. 5 fit.
 Numbers numbers_of(const fs::path& results) {
   const auto plan = nlohmann::json::parse(io::read_text(results / "plan.json"));
   Numbers n;
-  for (const auto& r : plan.at("runs")) {
-    // The runs of this tree: runs/<id> under it (the plan's own path may point at another tree).
-    const fs::path file = results / "runs" / r.at("id").get<std::string>() / "analysis.json";
+  for (const auto& h : plan.at("heights")) {
+    // The ensembles of this tree (the plan's own path may point at another tree).
+    const fs::path file = results / h.at("ensemble").get<std::string>();
     if (!fs::exists(file)) throw std::runtime_error(file.string() + " is missing: run the preset first");
-    const auto j = nlohmann::json::parse(io::read_text(file));
-    const std::string at = fmt::format("@H={:.2f}", r.at("H_over_Rs").get<double>());
-    n["fig1"]["omega0" + at] = get(j, nullptr, "omega0_over_Omega");
-    n["fig1"]["amplitude" + at] = get(j, "surface_fit", "amplitude");
-    n["fig1"]["R_c_over_Rs" + at] = get(j, "surface_fit", "R_c_over_Rs");
-    n["fig5"]["W_over_Rs" + at] = get(j, "surface_fit", "W") / plan.at("split_radius").get<double>();
-    n["fig4"]["a" + at] = get(j, "axial_fit", "a");
-    n["fig4"]["sigma_over_Rs" + at] = get(j, "axial_fit", "sigma_over_Rs");
+    const auto e = nlohmann::json::parse(io::read_text(file));
+    const std::string at = fmt::format("@H={:.2f}", h.at("H_over_Rs").get<double>());
+    n["fig1"]["omega0" + at] = mean_of(e, "omega0_over_Omega");
+    n["fig1"]["amplitude" + at] = mean_of(e, "amplitude");
+    n["fig1"]["R_c_over_Rs" + at] = mean_of(e, "R_c_over_Rs");
+    n["fig5"]["W_over_Rs" + at] = mean_of(e, "W_over_Rs");
+    n["fig4"]["a" + at] = mean_of(e, "a");
+    n["fig4"]["sigma_over_Rs" + at] = mean_of(e, "sigma_over_Rs");
   }
   if (fs::exists(results / "fig5_fit.json")) {
     const auto f = nlohmann::json::parse(io::read_text(results / "fig5_fit.json"));

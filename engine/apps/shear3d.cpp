@@ -5,6 +5,7 @@
 //   shear3d figure RESULTS/<fig>/plan.json               gather a figure's runs
 //   shear3d summary RESULTS/plan.json --since T          runs done / reused / failed after a batch
 //   shear3d analyze DIR/run.h5                           omega_0, R_c, W, a, sigma as JSON
+//   shear3d pool RESULTS/plan.json LABEL                 a fill height's realisations pooled (ensemble/LABEL.json)
 //   shear3d export-lammps STATE.h5 --out FILE.data      a packing for LAMMPS (read_data, atom_style sphere)
 //   shear3d bench SPEC [--steps N] [--set ...]          throughput of the driven cell; last line JSON
 //   shear3d check SPEC [--set ...]                      validate and print the resolved scene
@@ -99,6 +100,11 @@ int main(int argc, char** argv) {
   export_cmd->add_option("state", export_in, "PACK.h5, DIR/state.h5 or DIR/checkpoint.h5")->required()->check(CLI::ExistingFile);
   export_cmd->add_option("--out", export_out, "the data file")->required();
 
+  std::string pool_plan, pool_label;
+  auto* pool_cmd = cli.add_subcommand("pool", "pool a fill height's realisations: RESULTS/plan.json LABEL -> RESULTS/ensemble/LABEL.json");
+  pool_cmd->add_option("plan", pool_plan, "RESULTS/plan.json")->required()->check(CLI::ExistingFile);
+  pool_cmd->add_option("label", pool_label, "the fill height's label in the plan (e.g. H0.400Rs)")->required();
+
   std::string report_plan;
   auto* report_cmd = cli.add_subcommand("report", "the claims table: RESULTS/summary.json and REPORT.md");
   report_cmd->add_option("plan", report_plan, "RESULTS/plan.json")->required()->check(CLI::ExistingFile);
@@ -174,6 +180,7 @@ int main(int argc, char** argv) {
     if (*figure_cmd) return app::figure_command(figure_plan);
     if (*summary_cmd) return app::summary_command(summary);
     if (*report_cmd) return app::report_command(report_plan);
+    if (*pool_cmd) return app::pool_command(pool_plan, pool_label);
     if (*regress_cmd) return app::regress_command(regress_results, regress_reference);
     if (*reference_cmd) return app::make_reference_command(reference_seeds, reference_out);
     if (*analyze_cmd) return app::analyze_command(analyze_file, analyze_out);

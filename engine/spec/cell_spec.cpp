@@ -40,6 +40,7 @@ struct Values {
   scene::InitialSpec initial;
   std::string initial_source = "settle";
   std::vector<double> sweep_heights = {};
+  int realisations = 1;
 };
 
 enum class Kind { real, length, integer, boolean, text, seed, path, type_map, length_list };
@@ -193,6 +194,10 @@ const std::vector<KeyDef>& keys() {
       k.lo_open = true;
       t.push_back(k);
     }
+    t.push_back({"study", "realisations", Kind::integer, "-",
+                 "independent realisations of every fill height: each from its own pack, seeded from run.seed and the "
+                 "realisation index (the first is run.seed itself); figures and claims pool them", {},
+                 [](Values& v) -> int& { return v.realisations; }, {}, {}, 1, 1000});
     // What the shared pack does not depend on: where it is cut, the drive, the driven protocol, the
     // measurement. The initial.* keys enter the ids explicitly (identity_text).
     for (auto& k : t) {
@@ -200,7 +205,7 @@ const std::vector<KeyDef>& keys() {
       if (k.affects.result && (name == "fill_height" || name == "omega" || sec == "measurement" ||
                                (sec == "protocol" && name.rfind("settle_", 0) != 0)))
         k.affects = kRunOnly;
-      if (sec == "initial" || sec == "sweep") k.affects = kNeither;
+      if (sec == "initial" || sec == "sweep" || sec == "study") k.affects = kNeither;
     }
     return t;
   }();
@@ -596,6 +601,7 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
   r.config = c.cell;
   r.initial = c.initial;
   r.sweep_heights = c.sweep_heights;
+  r.realisations = c.realisations;
   r.text = resolved_text(c);
   r.source = source;
   const auto at = applied.set_keys.count("initial.file") ? applied.set_keys.at("initial.file").where : name + ":1:1";

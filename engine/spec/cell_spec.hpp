@@ -24,6 +24,7 @@ struct ResolvedSpec {
   scene::CellConfig config;
   scene::InitialSpec initial;          // [initial]: where the grains come from
   std::vector<double> sweep_heights;   // [sweep] fill_heights, d (empty if the spec has none)
+  int realisations = 1;                // [study] realisations: independent packs per fill height
   std::string text;     // the resolved spec as TOML (every key, defaults filled in)
   std::string source;   // file it came from
   // The run's identity: 16 hex digits hashing the resolved values of every key that can change the

@@ -1,8 +1,10 @@
 // A study: the cell spec with its layers (the sweep, a preset, --set overrides) expanded into one run per
-// fill height of the sweep, and the figures that pick from those runs. Each run is named by its run id,
+// fill height of the sweep and realisation (study.realisations, each from its own pack and seed), and the
+// figures that pick from those runs. Each run is named by its run id,
 // so figures needing the same physics share one run, and a run whose physics did not change keeps its id.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,9 @@ struct StudyInputs {
 struct StudyRun {
   double fill_height = 0.0;       // d
   std::string fill_height_set;    // the override that makes this run: "geometry.fill_height=<exact value>"
+  int realisation = 0;            // 0 .. study.realisations - 1
+  std::uint64_t seed = 0;         // run.seed of this realisation (realisation_seed)
+  std::string seed_set;           // its override: "run.seed=<seed>"
   std::string run_id, pack_id;
   bool uses_pack = false;         // initial.source = "pack"
   scene::CellConfig config;       // the run's resolved cell
@@ -28,14 +33,27 @@ struct StudyRun {
 
 struct StudyFigure {
   FigureSpec spec;
-  FigurePick pick;  // indices into Study::runs
+  FigurePick pick;  // indices into the sweep's heights (Study::runs_at gives their runs)
 };
 
 struct Study {
   ResolvedSpec base;                // the layers resolved without a per-run fill height
-  std::vector<StudyRun> runs;       // in the sweep's order
+  std::vector<StudyRun> runs;       // in the sweep's order, the realisations of each height together
+  int realisations = 1;
   std::vector<StudyFigure> figures;
+
+  // The runs (indices into `runs`) of the sweep's height i: its realisations, in order.
+  std::vector<std::size_t> runs_at(std::size_t height) const {
+    std::vector<std::size_t> out;
+    for (int k = 0; k < realisations; ++k) out.push_back(height * static_cast<std::size_t>(realisations) + static_cast<std::size_t>(k));
+    return out;
+  }
 };
+
+// The seed of realisation k of a study seeded with `seed`: the seed itself for k = 0 (so a one-realisation
+// study keeps its runs), otherwise 48 bits of splitmix64 (Steele, Lea & Flood 2014) of the pair, so
+// realisations of studies with neighbouring seeds do not coincide.
+std::uint64_t realisation_seed(std::uint64_t seed, int k);
 
 // Throws SpecError (file:line:col) for any bad spec; every run's spec is resolved (and so validated) here.
 Study plan_study(const StudyInputs& inputs);

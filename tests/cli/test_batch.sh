@@ -3,7 +3,8 @@
 # plan -> shared pack -> runs -> figure manifests through the generated makefile; finished runs are
 # reused; a plot-only change re-renders without re-simulating; a physics change re-runs only the runs it
 # touches (and keeps the pack when the pack's physics did not change); a failed run does not stop the
-# others (-k); stale plans are refused; runs start from a pack, an earlier run's state or a LAMMPS file.
+# others (-k); stale plans are refused; runs start from a pack, an earlier run's state or a LAMMPS file;
+# several realisations per height are pooled into ensembles.
 # Usage: test_batch.sh path/to/shear3d path/to/experiments
 set -u
 bin=$1 src=$2
@@ -167,5 +168,42 @@ if [ -n "$killed" ]; then
     --expect-id "$kid" --packs "$K/packs" --out "$tmp/uninterrupted"
   same_field kill_bitwise "$K/runs/$kid/run.h5" "$tmp/uninterrupted/run.h5"
 fi
+
+# 9. realisations: study.realisations = 3 runs every height from 3 packs (seeds derived from run.seed);
+# realisation 0 is the one-realisation study's run (reused, not redone); the pooled ensembles hold the
+# mean over the three, its standard error and n, and the claims report says how often each claim held
+expect real_plan 0 "$bin" plan "$exp" --preset tiny --set study.realisations=3 --results "$R"
+contains real_counts "$tmp/out" "plan: 9 runs (3 done already), 3 shared pack(s), 5 figures"
+contains real_axes "$tmp/out" "3 fill heights x 3 realisation(s)"
+[ "$(grep -c '"realisation": 2' "$R/plan.json")" -ge 3 ] && ok || bad "realisations: no realisation 2 in the plan"
+[ "$(grep -o '"seed": [0-9]*' "$R/plan.json" | sort -u | wc -l)" -eq 3 ] && ok || bad "realisations: expected 3 distinct seeds"
+expect real_make 0 make_graph all
+packs=$(grep -o '"pack": "[^"]*"' "$R/plan.json" | sort -u | cut -d'"' -f4)
+[ "$(echo "$packs" | wc -l)" -eq 3 ] && ok || bad "realisations: expected 3 packs in the plan (one per seed)"
+for p in $packs; do [ -f "$p" ] && ok || bad "realisations: pack $p not made"; done
+e=$(ls "$R"/ensemble/H0.500Rs.json)
+python3 - "$e" "$R" >"$tmp/pool_check" 2>&1 <<'PY' && ok || { bad "realisations: pooled numbers"; cat "$tmp/pool_check"; }
+import json, math, statistics, sys
+e = json.load(open(sys.argv[1])); R = sys.argv[2]
+assert e["realisations"] == 3 and len(e["runs"]) == 3, e["runs"]
+assert len({r["seed"] for r in e["runs"]}) == 3
+# an independent recomputation of one pooled number from the runs' analysis.json
+vals = [json.load(open(f"{R}/runs/{r['id']}/analysis.json"))["omega0_over_Omega"] for r in e["runs"]]
+q = e["numbers"]["omega0_over_Omega"]
+assert q["n"] == 3 and abs(q["mean"] - statistics.mean(vals)) < 1e-12, (q, vals)
+assert abs(q["sem"] - statistics.stdev(vals) / math.sqrt(3)) < 1e-12, (q, vals)
+assert q["within"] > 0 and q["within_fixed"] > 0
+PY
+python3 - "$R/summary.json" >"$tmp/claims_check" 2>&1 <<'PY' && ok || { bad "realisations: claims report"; cat "$tmp/claims_check"; }
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["realisations"] == 3
+for c in s["claims"]:
+    assert c["n"] == 3 and c["realisations"] == 3 and 0 <= c["held_in"] <= 3, c
+    assert "value" in c and "standard_error" in c, c
+PY
+contains real_report "$R/REPORT.md" "| held in |"
+contains real_fig_csv "$R/fig1.csv" "omega0_over_Omega_sem"
+contains real_fig_note "$R/fig1.csv" "_sem its standard error"
 
 finish

@@ -3,10 +3,14 @@
 // is a true local minimum of the discretised functional, converges with the discretisation, and jumps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
+#include "analysis/ensemble.hpp"
+#include "analysis/onset_fit.hpp"
 #include "analysis/profile_fits.hpp"
 #include "analysis/shear_band_theory.hpp"
 #include "support/assert_close.hpp"
@@ -126,6 +130,36 @@ TEST(UngerModel, JumpsFromOpenBandsToDomesNearSevenTenths) {
   const UngerPrediction before = unger_band(last_open);
   EXPECT_GT(before.rc_over_rs, 0.4);  // a jump, not a continuous approach to 0
   EXPECT_EQ(unger_band(first_dome).rc_over_rs, 0.0);
+}
+
+// Pooling realisations (analysis/ensemble.hpp) against the textbook formulas worked by hand.
+TEST(Ensemble, PoolsTheFiniteRealisationsWithTheirSpread) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // values 1, 2, 4 (and a missing one): mean 7/3, s^2 = ((4/3)^2 + (1/3)^2 + (5/3)^2) / 2 = 7/3
+  const auto p = analysis::pool({1.0, nan, 2.0, 4.0}, {0.1, 0.5, 0.2, 0.3});
+  EXPECT_EQ(p.n, 3u);
+  EXPECT_NEAR(p.mean, 7.0 / 3.0, 1e-15);
+  EXPECT_NEAR(p.sd, std::sqrt(7.0 / 3.0), 1e-15);
+  EXPECT_NEAR(p.sem, std::sqrt(7.0 / 3.0) / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(p.within, 0.2, 1e-15);  // the missing realisation's error does not count
+  const auto one = analysis::pool({5.0}, {0.1});
+  EXPECT_EQ(one.n, 1u);
+  EXPECT_EQ(one.mean, 5.0);
+  EXPECT_TRUE(std::isnan(one.sem)) << "one realisation has no spread";
+  EXPECT_TRUE(std::isnan(analysis::pool({nan, nan}).mean));
+  EXPECT_TRUE(std::isnan(analysis::pool({1.0, 2.0}).within)) << "no within-run errors given";
+}
+
+// The onset fit recovers H* and lambda from exact offsets a = min(1, exp(-(H - H*)/lambda)).
+TEST(OnsetFit, RecoversTheOnsetFromExactOffsets) {
+  std::vector<double> H, a, e;
+  for (double h = 0.5; h < 1.15; h += 0.1) H.push_back(h), a.push_back(std::min(1.0, std::exp(-(h - 0.62) / 0.35))), e.push_back(0.01);
+  const auto f = analysis::fit_onset(H, a, e);
+  ASSERT_TRUE(f.converged);
+  EXPECT_NEAR(f.h_star, 0.62, 1e-6);
+  EXPECT_NEAR(f.lambda, 0.35, 1e-6);
+  EXPECT_EQ(f.points, H.size());
+  EXPECT_FALSE(analysis::fit_onset({0.7, 0.8}, {0.8, 0.7}, {0.01, 0.01}).converged) << "two points fit nothing";
 }
 
 }  // namespace

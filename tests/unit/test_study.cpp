@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <string>
 
 #include "spec/cell_spec.hpp"
@@ -165,6 +166,72 @@ TEST_F(StudyTest, ErrorsNameTheFile) {
     ADD_FAILURE() << "a study without a sweep was accepted";
   } catch (const SpecError& e) {
     EXPECT_NE(std::string(e.what()).find("needs [sweep] fill_heights"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(StudyTest, RealisationsRunEveryHeightFromTheirOwnPackAndSeed) {
+  const auto one = spec::plan_study(inputs());
+  write("three.toml", "[study]\nrealisations = 3\n");
+  const auto s = spec::plan_study(inputs({"sweep.toml", "three.toml"}));
+  ASSERT_EQ(s.realisations, 3);
+  ASSERT_EQ(s.runs.size(), 9u);
+  std::set<std::string> packs, ids;
+  std::set<std::uint64_t> seeds;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto at = s.runs_at(i);
+    ASSERT_EQ(at.size(), 3u);
+    for (int k = 0; k < 3; ++k) {
+      const auto& r = s.runs[at[static_cast<std::size_t>(k)]];
+      EXPECT_EQ(r.realisation, k);
+      EXPECT_EQ(r.fill_height, one.runs[i].fill_height);
+      EXPECT_EQ(r.seed, spec::realisation_seed(1, k));
+      EXPECT_EQ(r.config.seed, r.seed) << "the run is simulated with its realisation's seed";
+      packs.insert(r.pack_id), ids.insert(r.run_id), seeds.insert(r.seed);
+    }
+    // realisation 0 is the spec as written: the one-realisation study's run, reused
+    EXPECT_EQ(s.runs[at[0]].run_id, one.runs[i].run_id);
+    EXPECT_EQ(s.runs[at[0]].pack_id, one.runs[i].pack_id);
+  }
+  EXPECT_EQ(packs.size(), 3u) << "one pack per realisation, shared by its heights";
+  EXPECT_EQ(ids.size(), 9u);
+  EXPECT_EQ(seeds.size(), 3u);
+  // The figures pick heights; the plan gives each one all its realisations.
+  EXPECT_EQ(s.figures[1].pick.runs, (std::vector<std::size_t>{1, 2}));
+  // A realisation's id is the id of its spec resolved directly with its seed (what `run` checks).
+  const auto& r = s.runs[s.runs_at(2)[1]];
+  const auto direct = spec::load_cell_spec((dir / "cell.toml").string(), {r.fill_height_set, r.seed_set},
+                                           {(dir / "sweep.toml").string(), (dir / "three.toml").string()});
+  EXPECT_EQ(direct.run_id, r.run_id);
+  // Derived seeds: deterministic, the seed itself first, and different for neighbouring study seeds.
+  EXPECT_EQ(spec::realisation_seed(7, 0), 7u);
+  EXPECT_EQ(spec::realisation_seed(7, 2), spec::realisation_seed(7, 2));
+  EXPECT_NE(spec::realisation_seed(1, 1), spec::realisation_seed(2, 1));
+  EXPECT_NE(spec::realisation_seed(1, 1), 2u);
+  EXPECT_LT(spec::realisation_seed(1, 5), std::uint64_t{1} << 48) << "passable as a spec integer";
+}
+
+TEST_F(StudyTest, ABadRealisationCountIsLocated) {
+  write("zero.toml", "# none\n[study]\nrealisations = 0\n");
+  try {
+    spec::plan_study(inputs({"sweep.toml", "zero.toml"}));
+    ADD_FAILURE() << "study.realisations = 0 was accepted";
+  } catch (const SpecError& e) {
+    EXPECT_TRUE(starts_with(e.what(), (dir / "zero.toml").string() + ":3:16: study.realisations: must be in [1, 1000], got 0")) << e.what();
+  }
+  write("half.toml", "[study]\nrealisations = 2.5\n");
+  try {
+    spec::plan_study(inputs({"sweep.toml", "half.toml"}));
+    ADD_FAILURE() << "study.realisations = 2.5 was accepted";
+  } catch (const SpecError& e) {
+    EXPECT_TRUE(starts_with(e.what(), (dir / "half.toml").string() + ":2:16: study.realisations: expected an integer")) << e.what();
+  }
+  write("typo.toml", "[study]\nrealisation = 3\n");
+  try {
+    spec::plan_study(inputs({"sweep.toml", "typo.toml"}));
+    ADD_FAILURE() << "study.realisation was accepted";
+  } catch (const SpecError& e) {
+    EXPECT_TRUE(starts_with(e.what(), (dir / "typo.toml").string() + ":2:1: unknown key 'realisation' in [study] (did you mean 'realisations'?)"))
+        << e.what();
   }
 }
 

@@ -14,16 +14,18 @@ namespace dem::app::figures {
 void build_fig1(const FigureContext& ctx) {
   const double rs = ctx.split_radius;
   plot::Table sim;
-  sim.columns = {"H_over_Rs", "omega0", "omega0_err", "A", "A_err", "Rc_fit_over_Rs", "Rc_fit_err", "Rc_max_shear_over_Rs",
-                 "W_over_Rs", "W_err_over_Rs"};
-  for (const auto& run : ctx.runs)
-    sim.add({run.H_over_Rs, analysed(run, "", "omega0_over_Omega"), analysed(run, "", "omega0_err"),
-             analysed(run, "surface_fit", "amplitude"), analysed(run, "surface_fit", "amplitude_err"),
-             analysed(run, "surface_fit", "R_c_over_Rs"), analysed(run, "surface_fit", "R_c_err") / rs,
-             analysed(run, "", "R_c_max_shear_over_Rs"), analysed(run, "surface_fit", "W") / rs,
-             analysed(run, "surface_fit", "W_err") / rs});
-  sim.header.push_back("omega0: omega/Omega in the surface layer over r < axis_radius; A: amplitude of the surface erf fit");
-  sim.header.push_back("Rc_fit: centre of omega/Omega = A [1 + erf((R_c - r)/W)]/2; Rc_max_shear: maximum of -d omega/dr; nan: fit flagged");
+  sim.columns = {"H_over_Rs"};
+  const std::vector<std::string> quantities = {"omega0_over_Omega", "amplitude", "R_c_over_Rs", "R_c_max_shear_over_Rs", "W_over_Rs"};
+  for (const auto& q : quantities) add_pooled_columns(sim, q);
+  for (const auto& run : ctx.runs) {
+    std::vector<double> row{run.H_over_Rs};
+    for (const auto& q : quantities) push_pooled(row, pooled(run, q));
+    sim.add(row);
+  }
+  sim.header.push_back("each quantity: mean over realisations, _sem its standard error (their spread / sqrt(n)), _n realisations "
+                       "with a value, _within the mean within-run (blocking) error; nan: no realisation has it (fit flagged)");
+  sim.header.push_back("omega0: omega/Omega in the surface layer over r < axis_radius; amplitude: A of the surface erf fit");
+  sim.header.push_back("R_c: centre of omega/Omega = A [1 + erf((R_c - r)/W)]/2; R_c_max_shear: maximum of -d omega/dr (no within-run error)");
   const auto sim_csv = write_table(ctx, ctx.name, sim);
 
   plot::Table theory;
@@ -41,11 +43,11 @@ void build_fig1(const FigureContext& ctx) {
                         "set ylabel '{/Symbol w}_0 / {/Symbol W}'\nset yrange [-0.1:1.65]\nset ytics -0.2,0.2,1.2\nset format x ''\n"
                         "set label 1 '(a)' at graph 0.02, graph 0.9\n"
                         "plot '" + sim_csv.string() + "' using 1:2:3 with yerrorbars pt 7 ps 1.2 lc rgb '#b2182b' title 'axis, r < 1 d', \\\n"
-                        "     '' using 1:4:5 with yerrorbars pt 6 ps 1.2 lc rgb '#2166ac' title 'erf amplitude'\n"
+                        "     '' using 1:6:7 with yerrorbars pt 6 ps 1.2 lc rgb '#2166ac' title 'erf amplitude'\n"
                         "set format x '%g'\nset xlabel 'H / R_s'\nset ylabel 'R_c / R_s'\nset yrange [0:1.1]\nset ytics auto\n"
                         "set label 1 '(b)' at graph 0.02, graph 0.9\nset key bottom left\n"
-                        "plot '" + sim_csv.string() + "' using 1:6:7 with yerrorbars pt 7 ps 1.2 lc rgb '#b2182b' title 'erf centre', \\\n"
-                        "     '' using 1:8 with points pt 4 ps 1.2 lc rgb '#1b7837' title 'max. shear rate', \\\n"
+                        "plot '" + sim_csv.string() + "' using 1:10:11 with yerrorbars pt 7 ps 1.2 lc rgb '#b2182b' title 'erf centre', \\\n"
+                        "     '' using 1:14:15 with yerrorbars pt 4 ps 1.2 lc rgb '#1b7837' title 'max. shear rate', \\\n"
                         "     '" + theory_csv.string() + "' using 1:2 with lines dt 3 lc rgb 'black' title 'Fenistein et al.', \\\n"
                         "     '' using 1:3 with lines dt 2 lc rgb '#555555' title 'Unger et al. (min. dissipation)'\n"
                         "";
@@ -57,7 +59,9 @@ void build_fig1(const FigureContext& ctx) {
   const std::string inset = "set origin 0.33, 0.8\nset size 0.3, 0.15\nunset title\nunset xlabel\nunset ylabel\nunset key\n"
                             "unset tics\nunset border\nunset grid\nunset arrow\nunset label\nset xrange [0:600]\nset yrange [0:300]\n"
                             "plot '" + schematic.string() + "' binary filetype=png with rgbalpha notitle\nunset multiplot\n";
-  render(ctx, s + inset, "Fig. 1: surface flow versus filling height");
+  // Which error the bars are: said under the plot.
+  const std::string note = "set label 9 '" + error_bar_note(ctx) + "' at screen 0.99, screen 0.982 right font ',12'\n";
+  render(ctx, note + s + inset, "Fig. 1: surface flow versus filling height");
 }
 
 }  // namespace dem::app::figures

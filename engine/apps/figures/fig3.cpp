@@ -1,5 +1,5 @@
 // Fig. 3 (lower panel): cross-sections (r, h) of omega/Omega for the figure's fill heights, rendered off
-// screen (OSMesa) as filled bands in the paper's colours and limits, band boundaries drawn as contour
+// screen (OSMesa) from the mean over realisations as filled bands in the paper's colours and limits, band boundaries drawn as contour
 // lines, the fill height dashed, composited into gnuplot axes with a colour key.
 #include <cmath>
 #include <cstdio>
@@ -23,27 +23,34 @@ void build_fig3(const FigureContext& ctx) {
   for (const auto& v : ctx.plan.at("analysis").at("bands")) levels.push_back(v.get<double>());
   if (levels.size() != kColours.size() + 1) throw std::runtime_error(ctx.name + ": [analysis] bands needs 7 edges (6 bands)");
   double h_top = 0.0;
-  for (const auto& run : ctx.runs) h_top = std::max(h_top, run.data.h_edges.back() / rs);
+  for (const auto& run : ctx.runs) h_top = std::max(h_top, run.ensemble.at("field").at("h_edges").back().get<double>() / rs);
   plot::Table t;
-  t.columns = {"panel", "H_over_Rs", "r_over_Rs", "h_over_Rs", "omega_over_Omega", "band"};
-  std::string s = "set multiplot layout 2,2 margins 0.08,0.98,0.21,0.93 spacing 0.12,0.17\n"
+  t.columns = {"panel", "H_over_Rs", "r_over_Rs", "h_over_Rs"};
+  add_pooled_columns(t, "omega_over_Omega");
+  t.columns.push_back("band");
+  std::string s = "set multiplot layout 2,2 margins 0.1,0.98,0.21,0.93 spacing 0.12,0.17\n"
                   "set xrange [0:" + std::to_string(ctx.runs.front().data.r_edges.back() / rs) + "]\nset yrange [0:" +
                   std::to_string(h_top) + "]\nset xlabel 'r / R_s'\nset ylabel 'h / R_s'\nset tics out\n";
   int panel = 0;
   for (const auto& run : ctx.runs) {
-    const auto& d = run.data;
+    const auto& field = run.ensemble.at("field");
+    const PooledBins pooled_field = pooled_bins(run, "field");
+    const std::size_t n_r = field.at("n_r").get<std::size_t>();
     render::BandMap m;
-    for (const double e : d.r_edges) m.r_edges.push_back(e / rs);
-    for (const double e : d.h_edges) m.h_edges.push_back(e / rs);
+    for (const auto& e : field.at("r_edges")) m.r_edges.push_back(e.get<double>() / rs);
+    for (const auto& e : field.at("h_edges")) m.h_edges.push_back(e.get<double>() / rs);
     m.fill_height = run.H / rs;
     m.levels = levels;
     m.colours = kColours;
-    for (std::size_t i = 0; i < d.omega.size(); ++i) {
-      const double v = d.count[i] > 0 ? d.omega[i] / run.omega : NAN;
+    for (std::size_t i = 0; i < pooled_field.mean.size(); ++i) {
+      const double v = pooled_field.mean[i];  // the mean over realisations (NaN: no grains in any)
       m.ratio.push_back(v);
-      const std::size_t ih = i / d.n_r, ir = i % d.n_r;
-      t.add({static_cast<double>(panel), run.H_over_Rs, 0.5 * (m.r_edges[ir] + m.r_edges[ir + 1]),
-             0.5 * (m.h_edges[ih] + m.h_edges[ih + 1]), v, std::isnan(v) ? NAN : static_cast<double>(render::band_of(m, v))});
+      const std::size_t ih = i / n_r, ir = i % n_r;
+      std::vector<double> row{static_cast<double>(panel), run.H_over_Rs, 0.5 * (m.r_edges[ir] + m.r_edges[ir + 1]),
+                              0.5 * (m.h_edges[ih] + m.h_edges[ih + 1])};
+      push_pooled(row, {v, pooled_field.sem[i], pooled_field.within[i], pooled_field.n[i]});
+      row.push_back(std::isnan(v) ? NAN : static_cast<double>(render::band_of(m, v)));
+      t.add(row);
     }
     const int width = 800, height = std::max(100, static_cast<int>(std::lround(width * (m.h_edges.back() / m.r_edges.back()))));
     const auto map_png = ctx.work / ("map" + std::to_string(panel) + ".png");
@@ -67,8 +74,10 @@ void build_fig3(const FigureContext& ctx) {
                   b + 1, x0, x0 + 0.03, kColours[b].r, kColours[b].g, kColours[b].b, b + 1, kNames[b], levels[b], levels[b + 1], x0);
     key += buf;
   }
+  key += "set label 20 'maps: the mean over " + std::to_string(ctx.realisations) + " realisations (their standard error per bin: fig3.csv)' at screen 0.08, screen 0.092 left font ',12'\n";
   s = key + s + "unset multiplot\n";
-  t.header.push_back("omega/Omega per (r, h) bin; band: index into the caption's bands [" + ctx.plan.at("analysis").at("bands").dump() + "]");
+  t.header.push_back("omega/Omega per (r, h) bin: mean over realisations, _sem its standard error, _n realisations with grains "
+                     "there, _within the mean within-run error; band: index into the caption's bands [" + ctx.plan.at("analysis").at("bands").dump() + "]");
   write_table(ctx, ctx.name, t);
   render(ctx, s, "Fig. 3: cross-sections of omega/Omega");
 }

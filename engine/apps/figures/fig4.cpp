@@ -10,25 +10,34 @@ namespace dem::app::figures {
 void build_fig4(const FigureContext& ctx) {
   const double rs = ctx.split_radius;
   plot::Table t;
-  t.columns = {"run", "H_over_Rs", "h_over_Rs", "ratio", "ratio_err", "a", "sigma_over_Rs", "h_over_sigma", "scaled"};
+  t.columns = {"run", "H_over_Rs", "h_over_Rs"};
+  add_pooled_columns(t, "ratio");
+  for (const char* c : {"a", "a_sem", "sigma_over_Rs", "sigma_sem", "h_over_sigma", "scaled"}) t.columns.push_back(c);
   int k = 0;
   std::string fits;
   for (const auto& run : ctx.runs) {
-    const double a = analysed(run, "axial_fit", "a"), sigma = analysed(run, "axial_fit", "sigma");
-    const auto& p = run.data.axial;
-    for (std::size_t i = 0; i < p.centers.size(); ++i) {
-      if (!(p.count[i] > 0) || p.centers[i] > run.H) continue;
-      const double y = p.omega[i] / run.omega;
-      t.add({static_cast<double>(k), run.H_over_Rs, p.centers[i] / rs, y, p.omega_err[i] / run.omega, a, sigma / rs,
-             p.centers[i] / sigma, (y - a) / (1.0 - a)});
+    // The gaussian of the mean a and sigma over the realisations whose profile decays.
+    const Pooled a = pooled(run, "a"), sigma_rs = pooled(run, "sigma_over_Rs");
+    const double sigma = sigma_rs.mean * rs;
+    const PooledBins p = pooled_bins(run, "axial");
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+      if (!(p.n[i] > 0) || p.x[i] > run.H) continue;
+      const double y = p.mean[i];
+      std::vector<double> row{static_cast<double>(k), run.H_over_Rs, p.x[i] / rs};
+      push_pooled(row, {y, p.sem[i], p.within[i], p.n[i]});
+      row.insert(row.end(), {a.mean, a.sem, sigma_rs.mean, sigma_rs.sem, p.x[i] / sigma, (y - a.mean) / (1.0 - a.mean)});
+      t.add(row);
     }
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s%g + (1 - %g) * exp(-x**2 / (2 * %g**2)) lc %d dt 2 notitle", fits.empty() ? "" : ", ",
-                  a, a, sigma / rs, k + 1);
-    if (std::isfinite(a)) fits += buf;
+                  a.mean, a.mean, sigma_rs.mean, k + 1);
+    if (std::isfinite(a.mean) && std::isfinite(sigma_rs.mean)) fits += buf;
     ++k;
   }
-  t.header.push_back("axial profile on the axis; a, sigma: fit a + (1 - a) exp(-h^2/(2 sigma^2)) (nan: no decay or fit flagged)");
+  t.header.push_back("axial profile on the axis, omega/Omega: mean over realisations, _sem its standard error, _n realisations, "
+                     "_within the mean within-run error");
+  t.header.push_back("a, sigma: means (and standard errors) over the realisations of the fit a + (1 - a) exp(-h^2/(2 sigma^2)) "
+                     "(nan: no realisation decays or every fit flagged)");
   const auto csv = write_table(ctx, ctx.name, t);
   const std::string f = "'" + csv.string() + "'";
   std::string s = "set multiplot layout 1,2\nset grid lc rgb '#dddddd'\n"
@@ -42,9 +51,11 @@ void build_fig4(const FigureContext& ctx) {
   s += fits.empty() ? "\n" : ", " + fits + "\n";
   s += "set title 'collapse'\nset xlabel 'h / {/Symbol s}'\nset ylabel '({/Symbol w}/{/Symbol W} - a) / (1 - a)'\n"
        "set xrange [0:4]\nset yrange [-0.3:1.2]\n"
-       "plot for [k=0:" + std::to_string(k - 1) + "] " + f + " using ($1==k ? $8 : NaN):9 with points pt 7 ps 0.8 lc k+1 notitle, \\\n"
+       "plot for [k=0:" + std::to_string(k - 1) + "] " + f + " using ($1==k ? $12 : NaN):13 with points pt 7 ps 0.8 lc k+1 notitle, \\\n"
        "     exp(-x**2/2) with lines lw 2 lc rgb 'black' title 'exp(-x^2/2)'\nunset multiplot\n";
-  render(ctx, s, "Fig. 4: axial profiles and their gaussian collapse");
+  const std::string note = "set label 9 '" + error_bar_note(ctx) + "; fits: mean a and {/Symbol s} of the realisations' "
+                           "at screen 0.99, screen 0.982 right font ',12'\n";
+  render(ctx, note + s, "Fig. 4: axial profiles and their gaussian collapse");
 }
 
 }  // namespace dem::app::figures

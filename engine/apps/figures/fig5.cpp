@@ -1,63 +1,104 @@
-// Fig. 5: the axial width sigma (gaussian fits of Fig. 4) and the radial width W of the surface erf fit
-// against H, with sigma = 0.18 R_s marked; inset: the offset a against H, fitted by a = exp(-(H - H*)/lambda)
+// Fig. 5: (a) the axial width sigma (gaussian fits of Fig. 4) and the radial width W of the surface erf
+// fit against H, with sigma = 0.18 R_s marked; (b) (the paper's inset) the offset a against H, fitted by a = exp(-(H - H*)/lambda)
 // (the paper: a approaches 1 exponentially; extrapolating to a = 1 gives H* = 0.60 +- 0.02 R_s), and the
 // surface omega_0 of Fig. 1 for comparison.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/least_squares.hpp"
+#include "analysis/ensemble.hpp"
+#include "analysis/onset_fit.hpp"
 #include "apps/figures/builders.hpp"
 #include "io/text_file.hpp"
 
 namespace dem::app::figures {
 
+namespace {
+std::vector<double> realisation_values(const FigureRun& run, const char* quantity, const char* which, std::size_t n) {
+  std::vector<double> out(n, NAN);
+  const auto& v = run.ensemble.at("numbers").at(quantity).at(which);
+  for (std::size_t k = 0; k < n && k < v.size(); ++k)
+    if (v[k].is_number()) out[k] = v[k].get<double>();
+  return out;
+}
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+}  // namespace
+
 void build_fig5(const FigureContext& ctx) {
-  const double rs = ctx.split_radius;
   plot::Table t;
-  t.columns = {"H_over_Rs", "sigma_over_Rs", "sigma_err", "W_over_Rs", "W_err", "a", "a_err", "omega0_fit", "omega0_fit_err"};
-  std::vector<double> hx, ay, ae;
+  t.columns = {"H_over_Rs"};
+  const std::vector<std::string> quantities = {"sigma_over_Rs", "W_over_Rs", "a", "amplitude"};
+  for (const auto& q : quantities) add_pooled_columns(t, q);
+  double y_top = 0.6;  // R_s: sigma ~ 0.18 and W up to ~0.5 at the paper's size; taller when ours are
   for (const auto& run : ctx.runs) {
-    const double a = analysed(run, "axial_fit", "a"), a_err = analysed(run, "axial_fit", "a_err");
-    t.add({run.H_over_Rs, analysed(run, "axial_fit", "sigma") / rs, analysed(run, "axial_fit", "sigma_err") / rs,
-           analysed(run, "surface_fit", "W") / rs, analysed(run, "surface_fit", "W_err") / rs, a, a_err,
-           analysed(run, "surface_fit", "amplitude"), analysed(run, "surface_fit", "amplitude_err")});
-    if (std::isfinite(a) && a > 0.0) hx.push_back(run.H_over_Rs), ay.push_back(a), ae.push_back(std::max(a_err, 1e-3));
+    std::vector<double> row{run.H_over_Rs};
+    for (const auto& q : quantities) push_pooled(row, pooled(run, q));
+    for (const char* q : {"sigma_over_Rs", "W_over_Rs"}) {
+      const Pooled p = pooled(run, q);
+      if (std::isfinite(p.mean)) y_top = std::max(y_top, 1.1 * (p.mean + (std::isfinite(p.sem) ? p.sem : 0.0)));
+    }
+    t.add(row);
   }
-  nlohmann::json fit = {{"model", "a = min(1, exp(-(H - H*)/lambda))"}, {"points", hx.size()}};
+  // H* per realisation, from its own offsets a(H) (with its within-run errors), then pooled: the spread
+  // of the realisations' H* is its error.
+  const std::size_t n = static_cast<std::size_t>(ctx.realisations);
+  std::vector<double> hs(n), hs_err(n), hs_err_fixed(n), lambdas(n), lambda_err(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::vector<double> H, a, e, e_fixed;
+    for (const auto& run : ctx.runs) {
+      H.push_back(run.H_over_Rs);
+      a.push_back(realisation_values(run, "a", "values", n)[k]);
+      e.push_back(realisation_values(run, "a", "errors", n)[k]);
+      e_fixed.push_back(realisation_values(run, "a", "errors_fixed", n)[k]);
+    }
+    const auto f = analysis::fit_onset(H, a, e);
+    const auto f_fixed = analysis::fit_onset(H, a, e_fixed);
+    hs[k] = f.converged ? f.h_star : NAN, hs_err[k] = f.converged ? f.h_star_err : NAN;
+    hs_err_fixed[k] = f_fixed.converged ? f_fixed.h_star_err : NAN;
+    lambdas[k] = f.converged ? f.lambda : NAN, lambda_err[k] = f.converged ? f.lambda_err : NAN;
+  }
+  const auto H_star = analysis::pool(hs, hs_err), H_star_fixed = analysis::pool(hs, hs_err_fixed), lambda = analysis::pool(lambdas, lambda_err);
+  nlohmann::json fit = {{"model", "a = min(1, exp(-(H - H*)/lambda)), fitted per realisation"}, {"realisations", n},
+                        {"H_star_n", H_star.n}, {"H_star_sem", finite_or_null(H_star.sem)}, {"H_star_sd", finite_or_null(H_star.sd)},
+                        {"H_star_within", finite_or_null(H_star.within)}, {"H_star_within_fixed", finite_or_null(H_star_fixed.within)},
+                        {"H_star_values", nlohmann::json::array()}, {"H_star_errors", nlohmann::json::array()}};
+  for (std::size_t k = 0; k < n; ++k) fit["H_star_values"].push_back(finite_or_null(hs[k])), fit["H_star_errors"].push_back(finite_or_null(hs_err[k]));
   std::string curve;
-  if (hx.size() >= 3) {
-    const auto f = analysis::fit_least_squares(
-        // a = 1 below H* (no axial shear), exponential above: the paper's extrapolation to a = 1
-        [](double x, const std::vector<double>& p) { return std::min(1.0, std::exp(-(x - p[0]) / p[1])); }, hx, ay, ae, {0.5, 0.3});
-    fit["H_star_over_Rs"] = f.params[0];
-    fit["H_star_err"] = f.errors[0];
-    fit["lambda_over_Rs"] = f.params[1];
-    fit["lambda_err"] = f.errors[1];
-    fit["chi2_per_dof"] = f.chi2_per_dof;
-    fit["converged"] = f.converged;
-    if (!f.converged) fit.erase("H_star_over_Rs");  // a fit that fails says so: no H*
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "(x > %g ? exp(-(x - %g)/%g) : 1/0) with lines lc rgb 'black' title 'exp fit, H* = %.2f R_s'",
-                  f.params[0], f.params[0], f.params[1], f.params[0]);
-    if (f.converged) curve = buf;
+  if (H_star.n > 0) {
+    // The error of H*: the realisations' spread (sem); with one realisation, its own fit error, said so.
+    const bool spread = std::isfinite(H_star.sem);
+    fit["H_star_over_Rs"] = H_star.mean;
+    fit["H_star_err"] = spread ? H_star.sem : H_star.within;
+    fit["H_star_err_kind"] = spread ? "standard error over realisations" : "within-run fit error (one realisation)";
+    fit["lambda_over_Rs"] = lambda.mean;
+    fit["lambda_err"] = finite_or_null(std::isfinite(lambda.sem) ? lambda.sem : lambda.within);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "(x > %g ? exp(-(x - %g)/%g) : 1/0) with lines lc rgb 'black' title 'fit: H* = %.2f +- %.2f R_s, n = %zu'",
+                  H_star.mean, H_star.mean, lambda.mean, H_star.mean, spread ? H_star.sem : H_star.within, H_star.n);
+    curve = buf;
   }
   io::write_text_atomically(ctx.results / (ctx.name + "_fit.json"), fit.dump(2) + "\n");
-  t.header.push_back("sigma: axial gaussian width; W: radial width of the surface erf fit; a: axial offset; nan: no decay or fit flagged");
+  t.header.push_back("sigma: axial gaussian width; W: radial width of the surface erf fit; a: axial offset; amplitude: surface omega_0 "
+                     "of the erf fit; each the mean over realisations, _sem its standard error, _n realisations with a value, _within "
+                     "the mean within-run error; nan: no decay or every fit flagged");
   t.header.push_back("H* fit: " + fit.dump());
   const auto csv = write_table(ctx, ctx.name, t);
   const std::string f = "'" + csv.string() + "'";
-  std::string s = "set multiplot\nset grid lc rgb '#dddddd'\nset xrange [0:1.2]\nset yrange [0:0.6]\n"
-                  "set xlabel 'H / R_s'\nset ylabel '{/Symbol s} / R_s'\nset key top left\n"
+  // Two panels side by side (the paper's inset as its own panel: nothing of the widths hides under it).
+  std::string s = "set multiplot\nset origin 0, 0.03\nset size 0.6, 0.97\nset grid lc rgb '#dddddd'\nset xrange [0:1.2]\n"
+                  "set yrange [0:" + std::to_string(y_top) + "]\nset xlabel 'H / R_s'\nset ylabel '{/Symbol s} / R_s'\nset key top left\n"
+                  "set label 1 '(a)' at graph 0.92, graph 0.95\n"
                   "plot " + f + " using 1:2:3 with yerrorbars pt 7 ps 1.2 lc rgb '#b2182b' title 'axial {/Symbol s} (bulk)', \\\n"
-                  "     " + f + " using 1:4:5 with yerrorbars pt 2 ps 1.2 lc rgb '#2166ac' title 'radial W (surface)', \\\n"
+                  "     " + f + " using 1:6:7 with yerrorbars pt 2 ps 1.2 lc rgb '#2166ac' title 'radial W (surface)', \\\n"
                   "     0.18 with lines dt 2 lc rgb 'black' title '{/Symbol s} = 0.18 R_s'\n"
-                  "set origin 0.52, 0.5\nset size 0.45, 0.42\nunset grid\nset xrange [0.3:1.2]\nset yrange [0:1.1]\n"
-                  "set xlabel 'H / R_s' offset 0,0.5\nset ylabel 'a' offset 1.5,0\nset key bottom left font ',9'\n"
-                  "plot " + f + " using 1:6:7 with yerrorbars pt 7 ps 0.8 lc rgb '#b2182b' title 'a (axial)', \\\n"
-                  "     " + f + " using 1:8 with points pt 8 ps 0.8 lc rgb '#1b7837' title 'surface {/Symbol w}_0'" +
+                  "set origin 0.6, 0.03\nset size 0.4, 0.97\nset xrange [0.3:1.2]\nset xtics 0.2\nset yrange [0:1.1]\n"
+                  "set ylabel 'a, {/Symbol w}_0 / {/Symbol W}'\nset key at graph 0.03, graph 0.03 left bottom Left reverse font ',13' samplen 1.5\nset label 1 '(b)' at graph 0.9, graph 0.95\n"
+                  "plot " + f + " using 1:10:11 with yerrorbars pt 7 ps 0.8 lc rgb '#b2182b' title 'a (axial)', \\\n"
+                  "     " + f + " using 1:14:15 with yerrorbars pt 8 ps 0.8 lc rgb '#1b7837' title '{/Symbol w}_0 (surface)'" +
                   (curve.empty() ? "" : ", \\\n     " + curve) + "\nunset multiplot\n";
-  render(ctx, s, "Fig. 5: widths and offset versus H");
+  const std::string note = "set label 9 '" + error_bar_note(ctx) + "; H*: mean and standard error of the fits of the realisations' "
+                           "at screen 0.99, screen 0.982 right font ',12'\n";
+  render(ctx, note + s, "Fig. 5: widths and offset versus H");
 }
 
 }  // namespace dem::app::figures

@@ -20,25 +20,29 @@ FigureContext load_figure(const fs::path& figure_plan) {
   ctx.work = figure_plan.parent_path();
   ctx.results = ctx.work.parent_path();
   ctx.split_radius = ctx.plan.at("split_radius").get<double>();
+  ctx.realisations = ctx.plan.value("realisations", 1);
   std::string ids;
-  for (const auto& r : ctx.plan.at("runs")) {
+  for (const auto& h : ctx.plan.at("heights")) {
     FigureRun run;
-    run.H = r.at("H").get<double>();
-    run.H_over_Rs = r.at("H_over_Rs").get<double>();
-    run.id = r.at("id").get<std::string>();
+    run.H = h.at("H").get<double>();
+    run.H_over_Rs = h.at("H_over_Rs").get<double>();
+    run.label = h.at("label").get<std::string>();
+    for (const auto& id : h.at("runs")) run.ids.push_back(id.get<std::string>());
+    run.id = run.ids.at(0);
     const fs::path dir = ctx.results / "runs" / run.id;  // this tree's runs, wherever the plan was made
     run.data = io::read_run_file(dir / "run.h5");
     if (run.data.run_id != run.id)
       throw std::runtime_error((dir / "run.h5").string() + " holds run " + run.data.run_id + ", the plan expects " + run.id);
-    run.analysis = nlohmann::json::parse(io::read_text(dir / "analysis.json"));
+    run.ensemble = nlohmann::json::parse(io::read_text(ctx.results / h.at("ensemble").get<std::string>()));
     run.omega = nlohmann::json::parse(run.data.config_json).at("omega").get<double>();
-    ids += (ids.empty() ? "" : " ") + run.id;
+    for (const auto& id : run.ids) ids += (ids.empty() ? "" : " ") + id;
     ctx.runs.push_back(std::move(run));
   }
   if (ctx.runs.empty()) throw std::runtime_error(figure_plan.string() + ": the figure has no runs");
   std::sort(ctx.runs.begin(), ctx.runs.end(), [](const FigureRun& a, const FigureRun& b) { return a.H < b.H; });
   ctx.provenance = {"shear3d " + ctx.name + ": " + ctx.plan.at("title").get<std::string>(),
-                    "preset " + ctx.plan.at("preset").get<std::string>() + ", R_s = " + std::to_string(ctx.split_radius) + " d",
+                    "preset " + ctx.plan.at("preset").get<std::string>() + ", R_s = " + std::to_string(ctx.split_radius) + " d, " +
+                        std::to_string(ctx.realisations) + " realisation(s) per fill height",
                     "runs " + ids, std::string("code revision ") + code_revision()};
   return ctx;
 }
@@ -61,11 +65,41 @@ void render(const FigureContext& ctx, const std::string& script, const std::stri
                          {"Subject", ctx.provenance[1]}, {"Keywords", ctx.provenance[2]}, {"Author", "shear3d"}});
 }
 
-double analysed(const FigureRun& run, const std::string& fit, const std::string& key) {
-  const auto& a = run.analysis;
-  if (fit.empty()) return a.contains(key) && a.at(key).is_number() ? a.at(key).get<double>() : NAN;
-  if (!a.contains(fit) || a.at(fit).is_null() || !a.at(fit).value("ok", false)) return NAN;
-  return a.at(fit).contains(key) ? a.at(fit).at(key).get<double>() : NAN;
+namespace {
+double as_number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; }
+std::vector<double> as_numbers(const nlohmann::json& j) {
+  std::vector<double> out;
+  for (const auto& v : j) out.push_back(as_number(v));
+  return out;
+}
+}  // namespace
+
+Pooled pooled(const FigureRun& run, const std::string& quantity) {
+  const auto& numbers = run.ensemble.at("numbers");
+  if (!numbers.contains(quantity)) throw std::runtime_error("ensemble " + run.label + " has no number '" + quantity + "'");
+  const auto& q = numbers.at(quantity);
+  return {as_number(q.at("mean")), as_number(q.at("sem")), as_number(q.at("within")), as_number(q.at("n"))};
+}
+
+PooledBins pooled_bins(const FigureRun& run, const std::string& which) {
+  const auto& j = which == "field" ? run.ensemble.at("field") : run.ensemble.at("profiles").at(which);
+  PooledBins b;
+  if (j.contains("x")) b.x = as_numbers(j.at("x"));
+  b.mean = as_numbers(j.at("mean")), b.sem = as_numbers(j.at("sem")), b.within = as_numbers(j.at("within"));
+  b.n = as_numbers(j.at("n"));
+  return b;
+}
+
+void add_pooled_columns(plot::Table& table, const std::string& name) {
+  for (const char* suffix : {"", "_sem", "_n", "_within"}) table.columns.push_back(name + suffix);
+}
+
+void push_pooled(std::vector<double>& row, const Pooled& p) {
+  row.insert(row.end(), {p.mean, p.sem, p.n, p.within});
+}
+
+std::string error_bar_note(const FigureContext& ctx) {
+  return "error bars: standard error over " + std::to_string(ctx.realisations) + " realisations";
 }
 
 }  // namespace dem::app::figures

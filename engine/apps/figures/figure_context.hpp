@@ -1,5 +1,6 @@
-// What every figure builder gets: the figure's plan, its runs loaded (fields and analysis), where its
-// outputs go, and its provenance (preset, run ids, code revision) for every output's metadata.
+// What every figure builder gets: the figure's plan, its fill heights loaded (each one's pooled ensemble
+// of realisations, RESULTS/ensemble/<label>.json, and realisation 0's run file for its bins, parameters
+// and final state), where its outputs go, and its provenance (preset, run ids, code revision).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -13,12 +14,26 @@
 
 namespace dem::app::figures {
 
+// One fill height of the figure.
 struct FigureRun {
   double H = 0.0, H_over_Rs = 0.0;  // d, and in R_s
-  std::string id;
-  io::RunFileData data;
-  nlohmann::json analysis;          // RUN/analysis.json (shear3d analyze)
-  double omega = 0.0;               // Omega of the run
+  std::string label;                // its ensemble's name (H0.400Rs)
+  std::string id;                   // realisation 0's run id
+  std::vector<std::string> ids;     // every realisation's
+  io::RunFileData data;             // realisation 0's run file: bins, parameters; its state.h5 beside it
+  nlohmann::json ensemble;          // RESULTS/ensemble/<label>.json (shear3d pool)
+  double omega = 0.0;               // Omega of the runs
+};
+
+// A pooled number: the mean over realisations, its standard error (their spread / sqrt(n), the error
+// bars), n, and the mean within-run error (NaN where absent).
+struct Pooled {
+  double mean = 0.0, sem = 0.0, within = 0.0;
+  double n = 0.0;
+};
+// A pooled profile or field of omega/Omega, bin by bin.
+struct PooledBins {
+  std::vector<double> x, mean, sem, within, n;
 };
 
 struct FigureContext {
@@ -27,7 +42,8 @@ struct FigureContext {
   std::filesystem::path results;        // RESULTS: fig1.png, fig1.pdf, fig1*.csv go here
   std::filesystem::path work;           // RESULTS/<figure>/: gnuplot scripts and logs
   double split_radius = 0.0;
-  std::vector<FigureRun> runs;          // ascending H
+  std::vector<FigureRun> runs;          // the fill heights, ascending H
+  int realisations = 1;                 // planned per height
   std::vector<std::string> provenance;  // "preset ...", "runs ...", "code revision ..."
 };
 
@@ -38,7 +54,14 @@ std::filesystem::path write_table(const FigureContext& ctx, const std::string& f
 // Runs the gnuplot script into RESULTS/<figure>.png and .pdf, and stamps the PNG with the provenance.
 void render(const FigureContext& ctx, const std::string& script, const std::string& title);
 
-// A number from the run's analysis, or NaN when absent or when its fit was flagged not ok.
-double analysed(const FigureRun& run, const std::string& fit, const std::string& key);
+// A pooled number of the ensemble (pool_command.cpp: numbers.<quantity>), NaN where no realisation has it.
+Pooled pooled(const FigureRun& run, const std::string& quantity);
+// profiles.surface / profiles.axial, or the field ([h][r] row-major, x empty).
+PooledBins pooled_bins(const FigureRun& run, const std::string& which);
+// CSV columns of a pooled number: <name>, <name>_sem, <name>_n, <name>_within, and a row's four values.
+void add_pooled_columns(plot::Table& table, const std::string& name);
+void push_pooled(std::vector<double>& row, const Pooled& p);
+// "error bars: standard error over n realisations" for keys and captions.
+std::string error_bar_note(const FigureContext& ctx);
 
 }  // namespace dem::app::figures

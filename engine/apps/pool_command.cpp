@@ -1,0 +1,182 @@
+// The pooling step: the realisations of one fill height (their analysis.json and run.h5) into
+// RESULTS/ensemble/<label>.json. Every figure, the claims report and the regression read these files,
+// never the runs a second time. Layout (documented for users in figures/README.md):
+//   H, H_over_Rs, label, realisations (planned), runs [{id, realisation, seed}]
+//   numbers.<quantity> = {mean, sem, sd, n, within, within_fixed, values[k], errors[k], errors_fixed[k]}
+//     mean, sem, sd, n: over the realisations with a value (sem = sd/sqrt(n): the error bars);
+//     within: mean of the realisations' within-run (blocking) errors; within_fixed: the same from
+//     fixed blocks (the estimate before blocking analysis, for comparison); values/errors: per
+//     realisation (null: missing, e.g. a fit flagged not ok)
+//   axial_decay = {decaying, known, pooled, pooled_lowest, values[k]}: realisations whose axial profile
+//     falls below 0.9 Omega, of those with a profile, whether the pooled profile does (and its lowest
+//     omega/Omega), and per realisation (null: no profile)
+//   profiles.surface / profiles.axial = {x (bin centres, d), mean, sem, n, within} of omega/Omega
+//   field = {r_edges, h_edges (d), n_r, n_h, mean, sem, n, within} of omega/Omega, [h][r] row-major
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "analysis/ensemble.hpp"
+#include "apps/batch.hpp"
+#include "core/error.hpp"
+#include "io/run_file.hpp"
+#include "io/text_file.hpp"
+
+namespace dem::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double number_at(const nlohmann::json& j, const std::string& fit, const std::string& key) {
+  const nlohmann::json* o = &j;
+  if (!fit.empty()) {
+    if (!j.contains(fit) || j.at(fit).is_null() || !j.at(fit).value("ok", true)) return NAN;
+    o = &j.at(fit);
+  }
+  return o->contains(key) && o->at(key).is_number() ? o->at(key).get<double>() : NAN;
+}
+
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+nlohmann::json list(const std::vector<double>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const double x : v) out.push_back(finite_or_null(x));
+  return out;
+}
+
+// A figure number of a run: where it sits in analysis.json, and its scale (1/R_s for lengths in R_s).
+struct Quantity {
+  const char* name;
+  const char* fit;  // "" for a top-level key
+  const char* key;
+  const char* error;  // key of its within-run error in the same object ("" if none)
+  const char* fixed;  // key of the fixed-block error in fixed_block_errors ("" if none)
+  bool per_rs;        // the value (and errors) divided by R_s
+};
+
+const Quantity kQuantities[] = {
+    {"omega0_over_Omega", "", "omega0_over_Omega", "omega0_err", "omega0_err", false},
+    {"amplitude", "surface_fit", "amplitude", "amplitude_err", "amplitude_err", false},
+    {"R_c_over_Rs", "surface_fit", "R_c", "R_c_err", "R_c_err", true},
+    {"R_c_max_shear_over_Rs", "", "R_c_max_shear", "", "", true},
+    {"W_over_Rs", "surface_fit", "W", "W_err", "W_err", true},
+    {"a", "axial_fit", "a", "a_err", "a_err", false},
+    {"sigma_over_Rs", "axial_fit", "sigma", "sigma_err", "sigma_err", true},
+};
+
+nlohmann::json pooled_json(const std::vector<double>& values, const std::vector<double>& errors,
+                           const std::vector<double>& errors_fixed) {
+  const auto p = analysis::pool(values, errors);
+  const auto f = analysis::pool(values, errors_fixed);
+  return {{"mean", finite_or_null(p.mean)}, {"sem", finite_or_null(p.sem)}, {"sd", finite_or_null(p.sd)}, {"n", p.n},
+          {"within", finite_or_null(p.within)}, {"within_fixed", finite_or_null(f.within)}, {"values", list(values)},
+          {"errors", list(errors)}, {"errors_fixed", list(errors_fixed)}};
+}
+
+// Bin by bin over the realisations: omega/Omega where a realisation has grains in the bin.
+struct BinPool {
+  std::vector<std::vector<double>> values, within;  // [bin][realisation]
+  void resize(std::size_t bins) {
+    if (values.size() < bins) values.resize(bins), within.resize(bins);
+  }
+  void add(std::size_t bin, double v, double e) { values[bin].push_back(v), within[bin].push_back(e); }
+  nlohmann::json json() const {
+    std::vector<double> mean, sem, within_mean;
+    std::vector<std::size_t> n;
+    for (std::size_t b = 0; b < values.size(); ++b) {
+      const auto p = analysis::pool(values[b], within[b]);
+      mean.push_back(p.mean), sem.push_back(p.sem), n.push_back(p.n), within_mean.push_back(p.within);
+    }
+    return {{"mean", list(mean)}, {"sem", list(sem)}, {"n", n}, {"within", list(within_mean)}};
+  }
+};
+
+void add_profile(BinPool& pool, std::vector<double>& x, const io::RunProfile& p, double omega) {
+  pool.resize(p.centers.size());
+  if (x.size() < p.centers.size()) x = p.centers;
+  for (std::size_t i = 0; i < p.centers.size(); ++i)
+    if (p.count[i] > 0.0) pool.add(i, p.omega[i] / omega, p.omega_err[i] / std::fabs(omega));
+}
+
+}  // namespace
+
+int pool_command(const std::string& plan_path, const std::string& label) {
+  const auto plan = nlohmann::json::parse(io::read_text(plan_path));
+  const fs::path R = fs::path(plan_path).parent_path();  // this tree's runs, wherever the plan was made
+  const double rs = plan.at("split_radius").get<double>();
+  const nlohmann::json* height = nullptr;
+  for (const auto& h : plan.at("heights"))
+    if (h.at("label") == label) height = &h;
+  if (!height) throw InputError(plan_path + ": no fill height labelled '" + label + "' (see its \"heights\")");
+
+  nlohmann::json out = {{"H", height->at("H")}, {"H_over_Rs", height->at("H_over_Rs")}, {"label", label},
+                        {"realisations", height->at("runs").size()}, {"runs", nlohmann::json::array()}};
+  const std::size_t nq = std::size(kQuantities);
+  std::vector<std::vector<double>> values(nq), errors(nq), fixed(nq);
+  int decaying = 0, known = 0;
+  nlohmann::json decay_values = nlohmann::json::array();
+  BinPool surface, axial, field;
+  std::vector<double> surface_x, axial_x, r_edges, h_edges;
+  std::size_t n_r = 0, n_h = 0;
+  for (const auto& id_json : height->at("runs")) {
+    const std::string id = id_json.get<std::string>();
+    const fs::path dir = R / "runs" / id;
+    const auto j = nlohmann::json::parse(io::read_text(dir / "analysis.json"));
+    const io::RunFileData d = io::read_run_file(dir / "run.h5");
+    if (d.run_id != id) throw std::runtime_error((dir / "run.h5").string() + " holds run " + d.run_id + ", the plan expects " + id);
+    int realisation = 0;
+    for (const auto& r : plan.at("runs"))
+      if (r.at("id") == id) realisation = r.value("realisation", 0);
+    out["runs"].push_back({{"id", id}, {"realisation", realisation}, {"seed", d.seed}});
+    const auto fixed_errors = j.contains("fixed_block_errors") ? j.at("fixed_block_errors") : nlohmann::json::object();
+    for (std::size_t q = 0; q < nq; ++q) {
+      const Quantity& Q = kQuantities[q];
+      const double scale = Q.per_rs ? 1.0 / rs : 1.0;
+      const double v = number_at(j, Q.fit, Q.key) * scale;
+      values[q].push_back(v);
+      errors[q].push_back(*Q.error ? number_at(j, Q.fit, Q.error) * scale : NAN);
+      fixed[q].push_back(*Q.fixed && std::isfinite(v) ? number_at(fixed_errors, "", Q.fixed) * scale : NAN);
+    }
+    if (j.contains("axial_decay")) ++known, decaying += j.at("axial_decay").get<bool>();
+    decay_values.push_back(j.contains("axial_decay") ? j.at("axial_decay") : nlohmann::json());
+    const double omega = nlohmann::json::parse(d.config_json).at("omega").get<double>();
+    add_profile(surface, surface_x, d.surface, omega);
+    add_profile(axial, axial_x, d.axial, omega);
+    // Bins are fixed by dr, dh and the cell, from h = 0 up: realisations share every bin they both have.
+    if (d.n_h > n_h) n_h = d.n_h, h_edges = d.h_edges;
+    n_r = d.n_r, r_edges = d.r_edges;
+    field.resize(d.n_h * d.n_r);
+    for (std::size_t b = 0; b < d.omega.size(); ++b)
+      if (d.count[b] > 0.0) field.add(b, d.omega[b] / omega, d.omega_err[b] / std::fabs(omega));
+  }
+  nlohmann::json numbers;
+  for (std::size_t q = 0; q < nq; ++q) numbers[kQuantities[q].name] = pooled_json(values[q], errors[q], fixed[q]);
+  out["numbers"] = numbers;
+  const auto surface_json = surface.json(), axial_json = axial.json();
+  // The pooled axial profile decays where its lowest mean falls below 0.9 Omega (as analyze judges a run).
+  double lowest = 1.0;
+  for (const auto& v : axial_json.at("mean"))
+    if (v.is_number()) lowest = std::min(lowest, v.get<double>());
+  out["axial_decay"] = {{"decaying", decaying}, {"known", known}, {"pooled", known > 0 && lowest < 0.9},
+                        {"pooled_lowest", lowest}, {"values", decay_values}};
+  out["profiles"] = {{"surface", surface_json}, {"axial", axial_json}};
+  out["profiles"]["surface"]["x"] = surface_x;
+  out["profiles"]["axial"]["x"] = axial_x;
+  out["field"] = field.json();
+  out["field"]["r_edges"] = r_edges;
+  out["field"]["h_edges"] = h_edges;
+  out["field"]["n_r"] = n_r;
+  out["field"]["n_h"] = n_h;
+  const fs::path file = R / "ensemble" / (label + ".json");
+  fs::create_directories(file.parent_path());
+  io::write_text_atomically(file, out.dump(1) + "\n");
+  const auto& rc = numbers.at("R_c_over_Rs");
+  fmt::print("pool {}: {} realisations; R_c/R_s = {} +- {} (n = {}) -> {}\n", label, out["runs"].size(), rc.at("mean").dump(),
+             rc.at("sem").dump(), rc.at("n").get<std::size_t>(), file.string());
+  return static_cast<int>(ExitCode::ok);
+}
+
+}  // namespace dem::app
