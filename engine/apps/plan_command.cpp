@@ -113,6 +113,9 @@ int plan_command(const PlanArgs& a) {
   for (const auto& r : study.runs)
     if (r.uses_pack && listed.insert(r.pack_id).second) all_packs += " " + pack_path(r);
   mk += "list-packs:\n\t@printf '%s\\n'" + all_packs + "\n\n";
+  // The packs alone, so that a batch can make them before any run (make reproduce does): every run is
+  // then ready at once and make -j starts them in the listed order, tallest first.
+  mk += ".PHONY: packs\npacks:" + all_packs + "\n\n";
   for (const auto& r : study.runs)
     if (r.uses_pack && packs.insert(r.pack_id).second)
       mk += fmt::format("{}:\n\t$(LAUNCH) $(SHEAR3D) pack $(SPEC_ARGS){} --expect-id {} --out $@\n\n", pack_path(r),
