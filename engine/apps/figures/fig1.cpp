@@ -27,6 +27,7 @@ void build_fig1(const FigureContext& ctx) {
   sim.header.push_back("omega0: omega/Omega in the surface layer over r < axis_radius; amplitude: A of the surface erf fit");
   sim.header.push_back("R_c: centre of omega/Omega = A [1 + erf((R_c - r)/W)]/2; R_c_max_shear: maximum of -d omega/dr (no within-run error)");
   const auto sim_csv = write_table(ctx, ctx.name, sim);
+  const std::string csv = sim_csv.string();
 
   plot::Table theory;
   theory.columns = {"H_over_Rs", "Rc_fenistein", "Rc_unger"};
@@ -42,12 +43,12 @@ void build_fig1(const FigureContext& ctx) {
                         "set arrow 1 from 0.6, graph 0 to 0.6, graph 1 nohead dt 4 lc rgb 'black'\n"
                         "set ylabel '{/Symbol w}_0 / {/Symbol W}'\nset yrange [-0.1:1.65]\nset ytics -0.2,0.2,1.2\nset format x ''\n"
                         "set label 1 '(a)' at graph 0.02, graph 0.9\n"
-                        "plot '" + sim_csv.string() + "' using 1:2:3 with yerrorbars pt 7 ps 1.2 lc rgb '#b2182b' title 'axis, r < 1 d', \\\n"
-                        "     '' using 1:6:7 with yerrorbars pt 6 ps 1.2 lc rgb '#2166ac' title 'erf amplitude'\n"
+                        "plot " + pooled_plot(csv, 2, "pt 7 ps 1.2", "lc rgb '#b2182b'", "axis, r < 1 d") + ", \\\n     " +
+                        pooled_plot(csv, 6, "pt 6 ps 1.2", "lc rgb '#2166ac'", "erf amplitude") + "\n"
                         "set format x '%g'\nset xlabel 'H / R_s'\nset ylabel 'R_c / R_s'\nset yrange [0:1.1]\nset ytics auto\n"
                         "set label 1 '(b)' at graph 0.02, graph 0.9\nset key bottom left\n"
-                        "plot '" + sim_csv.string() + "' using 1:10:11 with yerrorbars pt 7 ps 1.2 lc rgb '#b2182b' title 'erf centre', \\\n"
-                        "     '' using 1:14:15 with yerrorbars pt 4 ps 1.2 lc rgb '#1b7837' title 'max. shear rate', \\\n"
+                        "plot " + pooled_plot(csv, 10, "pt 7 ps 1.2", "lc rgb '#b2182b'", "erf centre") + ", \\\n     " +
+                        pooled_plot(csv, 14, "pt 4 ps 1.2", "lc rgb '#1b7837'", "max. shear rate") + ", \\\n"
                         "     '" + theory_csv.string() + "' using 1:2 with lines dt 3 lc rgb 'black' title 'Fenistein et al.', \\\n"
                         "     '' using 1:3 with lines dt 2 lc rgb '#555555' title 'Unger et al. (min. dissipation)'\n"
                         "";

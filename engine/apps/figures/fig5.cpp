@@ -83,18 +83,17 @@ void build_fig5(const FigureContext& ctx) {
                      "the mean within-run error; nan: no decay or every fit flagged");
   t.header.push_back("H* fit: " + fit.dump());
   const auto csv = write_table(ctx, ctx.name, t);
-  const std::string f = "'" + csv.string() + "'";
   // Two panels side by side (the paper's inset as its own panel: nothing of the widths hides under it).
   std::string s = "set multiplot\nset origin 0, 0.03\nset size 0.6, 0.97\nset grid lc rgb '#dddddd'\nset xrange [0:1.2]\n"
                   "set yrange [0:" + std::to_string(y_top) + "]\nset xlabel 'H / R_s'\nset ylabel '{/Symbol s} / R_s'\nset key top left\n"
                   "set label 1 '(a)' at graph 0.92, graph 0.95\n"
-                  "plot " + f + " using 1:2:3 with yerrorbars pt 7 ps 1.2 lc rgb '#b2182b' title 'axial {/Symbol s} (bulk)', \\\n"
-                  "     " + f + " using 1:6:7 with yerrorbars pt 2 ps 1.2 lc rgb '#2166ac' title 'radial W (surface)', \\\n"
+                  "plot " + pooled_plot(csv.string(), 2, "pt 7 ps 1.2", "lc rgb '#b2182b'", "axial {/Symbol s} (bulk)") + ", \\\n     " +
+                  pooled_plot(csv.string(), 6, "pt 1 ps 1.2", "lc rgb '#2166ac'", "radial W (surface)") + ", \\\n"
                   "     0.18 with lines dt 2 lc rgb 'black' title '{/Symbol s} = 0.18 R_s'\n"
                   "set origin 0.6, 0.03\nset size 0.4, 0.97\nset xrange [0.3:1.2]\nset xtics 0.2\nset yrange [0:1.1]\n"
                   "set ylabel 'a, {/Symbol w}_0 / {/Symbol W}'\nset key at graph 0.03, graph 0.03 left bottom Left reverse font ',13' samplen 1.5\nset label 1 '(b)' at graph 0.9, graph 0.95\n"
-                  "plot " + f + " using 1:10:11 with yerrorbars pt 7 ps 0.8 lc rgb '#b2182b' title 'a (axial)', \\\n"
-                  "     " + f + " using 1:14:15 with yerrorbars pt 8 ps 0.8 lc rgb '#1b7837' title '{/Symbol w}_0 (surface)'" +
+                  "plot " + pooled_plot(csv.string(), 10, "pt 7 ps 0.8", "lc rgb '#b2182b'", "a (axial)") + ", \\\n     " +
+                  pooled_plot(csv.string(), 14, "pt 8 ps 0.8", "lc rgb '#1b7837'", "{/Symbol w}_0 (surface)") +
                   (curve.empty() ? "" : ", \\\n     " + curve) + "\nunset multiplot\n";
   const std::string note = "set label 9 '" + error_bar_note(ctx) + "; H*: mean and standard error of the fits of the realisations' "
                            "at screen 0.99, screen 0.982 right font ',12'\n";

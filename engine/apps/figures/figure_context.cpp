@@ -98,8 +98,15 @@ void push_pooled(std::vector<double>& row, const Pooled& p) {
   row.insert(row.end(), {p.mean, p.sem, p.n, p.within});
 }
 
+std::string pooled_plot(const std::string& csv, int c, const std::string& point, const std::string& colour, const std::string& title) {
+  const std::string mean = std::to_string(c), sem = std::to_string(c + 1), n = std::to_string(c + 2);
+  return "'" + csv + "' using 1:(column(" + n + ") >= 2 ? column(" + mean + ") : NaN):" + sem + " with yerrorbars " + point + " " +
+         colour + " title '" + title + "', \\\n     '" + csv + "' using 1:(column(" + n + ") == 1 ? column(" + mean +
+         ") : NaN) with points pt 2 ps 1.2 " + colour + " notitle";
+}
+
 std::string error_bar_note(const FigureContext& ctx) {
-  return "error bars: standard error over " + std::to_string(ctx.realisations) + " realisations";
+  return "error bars: standard error over " + std::to_string(ctx.realisations) + " realisations; x: a single realisation";
 }
 
 }  // namespace dem::app::figures

@@ -61,6 +61,10 @@ PooledBins pooled_bins(const FigureRun& run, const std::string& which);
 // CSV columns of a pooled number: <name>, <name>_sem, <name>_n, <name>_within, and a row's four values.
 void add_pooled_columns(plot::Table& table, const std::string& name);
 void push_pooled(std::vector<double>& row, const Pooled& p);
+// gnuplot plot clauses for a pooled quantity whose mean, sem and n are the CSV columns c, c + 1, c + 2:
+// the points with n >= 2 and their standard errors as error bars, and those only one realisation has
+// as a cross of the same colour without a bar (there is no spread to show).
+std::string pooled_plot(const std::string& csv, int c, const std::string& point, const std::string& colour, const std::string& title);
 // "error bars: standard error over n realisations" for keys and captions.
 std::string error_bar_note(const FigureContext& ctx);
 
