@@ -20,6 +20,7 @@
 
 #include "analysis/ensemble.hpp"
 #include "apps/batch.hpp"
+#include "apps/json_numbers.hpp"
 #include "core/error.hpp"
 #include "io/run_file.hpp"
 #include "io/text_file.hpp"
@@ -30,21 +31,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double number_at(const nlohmann::json& j, const std::string& fit, const std::string& key) {
+// analysis.json's number `key` (in the object `fit`, "" for the top level); NaN if absent or the fit is flagged.
+double analysed(const nlohmann::json& j, const std::string& fit, const std::string& key) {
   const nlohmann::json* o = &j;
   if (!fit.empty()) {
     if (!j.contains(fit) || j.at(fit).is_null() || !j.at(fit).value("ok", true)) return NAN;
     o = &j.at(fit);
   }
   return o->contains(key) && o->at(key).is_number() ? o->at(key).get<double>() : NAN;
-}
-
-nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
-nlohmann::json list(const std::vector<double>& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const double x : v) out.push_back(finite_or_null(x));
-  return out;
 }
 
 // A figure number of a run: where it sits in analysis.json, and its scale (1/R_s for lengths in R_s).
@@ -72,8 +66,8 @@ nlohmann::json pooled_json(const std::vector<double>& values, const std::vector<
   const auto p = analysis::pool(values, errors);
   const auto f = analysis::pool(values, errors_fixed);
   return {{"mean", finite_or_null(p.mean)}, {"sem", finite_or_null(p.sem)}, {"sd", finite_or_null(p.sd)}, {"n", p.n},
-          {"within", finite_or_null(p.within)}, {"within_fixed", finite_or_null(f.within)}, {"values", list(values)},
-          {"errors", list(errors)}, {"errors_fixed", list(errors_fixed)}};
+          {"within", finite_or_null(p.within)}, {"within_fixed", finite_or_null(f.within)}, {"values", list_of(values)},
+          {"errors", list_of(errors)}, {"errors_fixed", list_of(errors_fixed)}};
 }
 
 // Bin by bin over the realisations: omega/Omega where a realisation has grains in the bin.
@@ -90,7 +84,7 @@ struct BinPool {
       const auto p = analysis::pool(values[b], within[b]);
       mean.push_back(p.mean), sem.push_back(p.sem), n.push_back(p.n), within_mean.push_back(p.within);
     }
-    return {{"mean", list(mean)}, {"sem", list(sem)}, {"n", n}, {"within", list(within_mean)}};
+    return {{"mean", list_of(mean)}, {"sem", list_of(sem)}, {"n", n}, {"within", list_of(within_mean)}};
   }
 };
 
@@ -135,10 +129,10 @@ int pool_command(const std::string& plan_path, const std::string& label) {
     for (std::size_t q = 0; q < nq; ++q) {
       const Quantity& Q = kQuantities[q];
       const double scale = Q.per_rs ? 1.0 / rs : 1.0;
-      const double v = number_at(j, Q.fit, Q.key) * scale;
+      const double v = analysed(j, Q.fit, Q.key) * scale;
       values[q].push_back(v);
-      errors[q].push_back(*Q.error ? number_at(j, Q.fit, Q.error) * scale : NAN);
-      fixed[q].push_back(*Q.fixed && std::isfinite(v) ? number_at(fixed_errors, "", Q.fixed) * scale : NAN);
+      errors[q].push_back(*Q.error ? analysed(j, Q.fit, Q.error) * scale : NAN);
+      fixed[q].push_back(*Q.fixed && std::isfinite(v) ? analysed(fixed_errors, "", Q.fixed) * scale : NAN);
     }
     if (j.contains("axial_decay")) ++known, decaying += j.at("axial_decay").get<bool>();
     decay_values.push_back(j.contains("axial_decay") ? j.at("axial_decay") : nlohmann::json());

@@ -16,6 +16,7 @@
 #include "analysis/ensemble.hpp"
 #include "analysis/least_squares.hpp"
 #include "apps/batch.hpp"
+#include "apps/json_numbers.hpp"
 #include "core/error.hpp"
 #include "core/revision.hpp"
 #include "io/text_file.hpp"
@@ -42,14 +43,7 @@ struct HeightNumbers {
 struct View {
   std::vector<HeightNumbers> heights;
   Value h_star;
-  std::size_t n = 1;  // realisations behind the view's numbers
 };
-
-double at(const nlohmann::json& list, std::size_t k) {
-  return k < list.size() && list[k].is_number() ? list[k].get<double>() : NAN;
-}
-
-double number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; }
 
 // Weighted straight line y = p0 + p1 x: slope and its error.
 Value slope(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e) {
@@ -155,12 +149,10 @@ std::vector<Claim> judge(const View& view) {
 // The ensemble's value of a quantity (mean, standard error; the within-run error where a single
 // realisation leaves no spread), and realisation k's (value, within-run error).
 Value ensemble_value(const nlohmann::json& q) {
-  const double sem = number(q.at("sem"));
-  return {number(q.at("mean")), std::isfinite(sem) ? sem : number(q.at("within"))};
+  const double sem = number_or_nan(q.at("sem"));
+  return {number_or_nan(q.at("mean")), std::isfinite(sem) ? sem : number_or_nan(q.at("within"))};
 }
-Value realisation_value(const nlohmann::json& q, std::size_t k) { return {at(q.at("values"), k), at(q.at("errors"), k)}; }
-
-nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+Value realisation_value(const nlohmann::json& q, std::size_t k) { return {number_at(q.at("values"), k), number_at(q.at("errors"), k)}; }
 
 }  // namespace
 
@@ -179,7 +171,6 @@ int report_command(const std::string& plan_path) {
 
   // The ensemble view, and one view per realisation.
   View ensemble;
-  ensemble.n = realisations;
   std::vector<View> single(realisations);
   for (const auto& e : ensembles) {
     const auto& q = e.at("numbers");
@@ -203,9 +194,9 @@ int report_command(const std::string& plan_path) {
       single[k].heights.push_back(m);
     }
   }
-  if (fit.contains("H_star_over_Rs")) ensemble.h_star = {fit.at("H_star_over_Rs").get<double>(), number(fit.at("H_star_err"))};
+  if (fit.contains("H_star_over_Rs")) ensemble.h_star = {fit.at("H_star_over_Rs").get<double>(), number_or_nan(fit.at("H_star_err"))};
   for (std::size_t k = 0; k < realisations; ++k)
-    if (fit.contains("H_star_values")) single[k].h_star = {at(fit.at("H_star_values"), k), at(fit.at("H_star_errors"), k)};
+    if (fit.contains("H_star_values")) single[k].h_star = {number_at(fit.at("H_star_values"), k), number_at(fit.at("H_star_errors"), k)};
 
   const auto claims = judge(ensemble);
   std::vector<int> held_in(claims.size(), 0);
@@ -244,16 +235,16 @@ int report_command(const std::string& plan_path) {
     std::vector<double> blocking, fixed, sds;
     for (const auto& e : ensembles) {
       const auto& q = e.at("numbers").at(row.quantity);
-      const double sd = number(q.at("sd")), w = number(q.at("within")), wf = number(q.at("within_fixed"));
+      const double sd = number_or_nan(q.at("sd")), w = number_or_nan(q.at("within")), wf = number_or_nan(q.at("within_fixed"));
       if (std::isfinite(sd) && w > 0) blocking.push_back(sd / w), sds.push_back(sd);
       if (std::isfinite(sd) && wf > 0) fixed.push_back(sd / wf);
     }
     ratio_line(row.quantity, row.label, blocking, fixed, median(sds));
   }
   {
-    const double sd = fit.contains("H_star_sd") ? number(fit.at("H_star_sd")) : NAN;
-    const double w = fit.contains("H_star_within") ? number(fit.at("H_star_within")) : NAN;
-    const double wf = fit.contains("H_star_within_fixed") ? number(fit.at("H_star_within_fixed")) : NAN;
+    const double sd = fit.contains("H_star_sd") ? number_or_nan(fit.at("H_star_sd")) : NAN;
+    const double w = fit.contains("H_star_within") ? number_or_nan(fit.at("H_star_within")) : NAN;
+    const double wf = fit.contains("H_star_within_fixed") ? number_or_nan(fit.at("H_star_within_fixed")) : NAN;
     ratio_line("H_star_over_Rs", "H*", std::isfinite(sd / w) ? std::vector<double>{sd / w} : std::vector<double>{},
                std::isfinite(sd / wf) ? std::vector<double>{sd / wf} : std::vector<double>{}, sd);
   }

@@ -9,10 +9,13 @@
 set -u
 bin=$1 src=$2
 . "$(dirname "${BASH_SOURCE[0]}")/harness.sh"
+dataset_same() {  # dataset_same DATASET FILE_A FILE_B: exit 0 if the dataset is bitwise equal in both
+  h5dump -m %.17g -d "$1" "$2" | grep -v HDF5 >"$tmp/fa" 2>/dev/null
+  h5dump -m %.17g -d "$1" "$3" | grep -v HDF5 >"$tmp/fb" 2>/dev/null
+  [ -s "$tmp/fa" ] && cmp -s "$tmp/fa" "$tmp/fb"
+}
 same_field() {  # same_field NAME FILE_A FILE_B: /field/omega bitwise equal
-  h5dump -m %.17g -d /field/omega "$2" | grep -v HDF5 >"$tmp/fa" 2>/dev/null
-  h5dump -m %.17g -d /field/omega "$3" | grep -v HDF5 >"$tmp/fb" 2>/dev/null
-  if [ -s "$tmp/fa" ] && cmp -s "$tmp/fa" "$tmp/fb"; then ok; else bad "$1: /field/omega differs"; fi
+  if dataset_same /field/omega "$2" "$3"; then ok; else bad "$1: /field/omega differs"; fi
 }
 ids() { grep -o '"id": "[0-9a-f]*"' "$1/plan.json" | sort -u; }
 mtime() { stat -c %Y.%y "$1"; }
@@ -137,6 +140,15 @@ expect lammps_bad 2 "$bin" run "$exp/cell.toml" "${tiny[@]}" --set geometry.fill
   --set "initial.file=$tmp/bad.data" --set 'initial.types={1="mobile"}' --out "$tmp/from_lammps"
 contains lammps_bad_line "$tmp/err" "bad.data:7:"
 [ -f "$tmp/from_lammps/run.h5" ] && ok || bad "bad LAMMPS start: the earlier run.h5 was removed"
+
+# protocol.blocks sets only the fixed-block error kept for comparison: with the same samples (20 in 4 or in
+# 2 blocks) the blocking errors are bitwise the same and the means the same to round-off (they are summed
+# block by block), the fixed-block errors are not
+expect blocks_4 0 "$bin" run "$exp/cell.toml" "${tiny[@]}" --set geometry.fill_height=2.0 --set protocol.blocks=4 --packs "$tmp/own_packs" --out "$tmp/blocks4"
+expect blocks_2 0 "$bin" run "$exp/cell.toml" "${tiny[@]}" --set geometry.fill_height=2.0 --set protocol.blocks=2 --packs "$tmp/own_packs" --out "$tmp/blocks2"
+h5diff -p 1e-12 "$tmp/blocks4/run.h5" "$tmp/blocks2/run.h5" /field/omega >/dev/null && ok || bad "protocol.blocks moved the mean beyond round-off"
+dataset_same /field/omega_err "$tmp/blocks4/run.h5" "$tmp/blocks2/run.h5" && ok || bad "protocol.blocks moved the blocking error"
+dataset_same /field/omega_err_fixed "$tmp/blocks4/run.h5" "$tmp/blocks2/run.h5" && bad "protocol.blocks did not change the fixed-block error" || ok
 
 # k_t follows k_n unless set (2/7 k_n, as the paper's law)
 expect kt_follows 0 "$bin" check "$exp/cell.toml" --set contact.k_n=2e4

@@ -211,28 +211,23 @@ TEST_F(StudyTest, RealisationsRunEveryHeightFromTheirOwnPackAndSeed) {
 }
 
 TEST_F(StudyTest, ABadRealisationCountIsLocated) {
-  write("zero.toml", "# none\n[study]\nrealisations = 0\n");
-  try {
-    spec::plan_study(inputs({"sweep.toml", "zero.toml"}));
-    ADD_FAILURE() << "study.realisations = 0 was accepted";
-  } catch (const SpecError& e) {
-    EXPECT_TRUE(starts_with(e.what(), (dir / "zero.toml").string() + ":3:16: study.realisations: must be in [1, 1000], got 0")) << e.what();
-  }
-  write("half.toml", "[study]\nrealisations = 2.5\n");
-  try {
-    spec::plan_study(inputs({"sweep.toml", "half.toml"}));
-    ADD_FAILURE() << "study.realisations = 2.5 was accepted";
-  } catch (const SpecError& e) {
-    EXPECT_TRUE(starts_with(e.what(), (dir / "half.toml").string() + ":2:16: study.realisations: expected an integer")) << e.what();
-  }
-  write("typo.toml", "[study]\nrealisation = 3\n");
-  try {
-    spec::plan_study(inputs({"sweep.toml", "typo.toml"}));
-    ADD_FAILURE() << "study.realisation was accepted";
-  } catch (const SpecError& e) {
-    EXPECT_TRUE(starts_with(e.what(), (dir / "typo.toml").string() + ":2:1: unknown key 'realisation' in [study] (did you mean 'realisations'?)"))
-        << e.what();
-  }
+  auto error_of = [&](const std::string& name, const std::string& text) {
+    write(name, text);
+    try {
+      spec::plan_study(inputs({"sweep.toml", name}));
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "accepted: " << text;
+    return std::string();
+  };
+  const std::string zero = error_of("zero.toml", "# none\n[study]\nrealisations = 0\n");
+  EXPECT_TRUE(starts_with(zero, (dir / "zero.toml").string() + ":3:16: study.realisations: must be in [1, 1000], got 0")) << zero;
+  const std::string half = error_of("half.toml", "[study]\nrealisations = 2.5\n");
+  EXPECT_TRUE(starts_with(half, (dir / "half.toml").string() + ":2:16: study.realisations: expected an integer")) << half;
+  const std::string typo = error_of("typo.toml", "[study]\nrealisation = 3\n");
+  EXPECT_TRUE(starts_with(typo, (dir / "typo.toml").string() + ":2:1: unknown key 'realisation' in [study] (did you mean 'realisations'?)"))
+      << typo;
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ void build_fig1(const FigureContext& ctx) {
                             "unset tics\nunset border\nunset grid\nunset arrow\nunset label\nset xrange [0:600]\nset yrange [0:300]\n"
                             "plot '" + schematic.string() + "' binary filetype=png with rgbalpha notitle\nunset multiplot\n";
   // Which error the bars are: said under the plot.
-  const std::string note = "set label 9 '" + error_bar_note(ctx) + "' at screen 0.99, screen 0.982 right font ',12'\n";
+  const std::string note = "set label 9 '" + error_bar_note(ctx, true) + "' at screen 0.99, screen 0.982 right font ',12'\n";
   render(ctx, note + s + inset, "Fig. 1: surface flow versus filling height");
 }
 

@@ -83,7 +83,7 @@ void build_fig2(const FigureContext& ctx) {
     break;
   }
   s += "unset multiplot\n";
-  const std::string note = "set label 9 '" + error_bar_note(ctx) + "' at screen 0.99, screen 0.982 right font ',12'\n";
+  const std::string note = "set label 9 '" + error_bar_note(ctx, false) + "' at screen 0.99, screen 0.982 right font ',12'\n";
   render(ctx, note + s, "Fig. 2: omega(r) at several heights");
 }
 

@@ -53,7 +53,7 @@ void build_fig4(const FigureContext& ctx) {
        "set xrange [0:4]\nset yrange [-0.3:1.2]\n"
        "plot for [k=0:" + std::to_string(k - 1) + "] " + f + " using ($1==k ? $12 : NaN):13 with points pt 7 ps 0.8 lc k+1 notitle, \\\n"
        "     exp(-x**2/2) with lines lw 2 lc rgb 'black' title 'exp(-x^2/2)'\nunset multiplot\n";
-  const std::string note = "set label 9 '" + error_bar_note(ctx) + "; fits: mean a and {/Symbol s} of the realisations' "
+  const std::string note = "set label 9 '" + error_bar_note(ctx, false) + "; fits: mean a and {/Symbol s} of the realisations' "
                            "at screen 0.99, screen 0.982 right font ',12'\n";
   render(ctx, note + s, "Fig. 4: axial profiles and their gaussian collapse");
 }

@@ -9,20 +9,11 @@
 #include "analysis/ensemble.hpp"
 #include "analysis/onset_fit.hpp"
 #include "apps/figures/builders.hpp"
+#include "apps/json_numbers.hpp"
 #include "io/text_file.hpp"
 
 namespace dem::app::figures {
 
-namespace {
-std::vector<double> realisation_values(const FigureRun& run, const char* quantity, const char* which, std::size_t n) {
-  std::vector<double> out(n, NAN);
-  const auto& v = run.ensemble.at("numbers").at(quantity).at(which);
-  for (std::size_t k = 0; k < n && k < v.size(); ++k)
-    if (v[k].is_number()) out[k] = v[k].get<double>();
-  return out;
-}
-nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-}  // namespace
 
 void build_fig5(const FigureContext& ctx) {
   plot::Table t;
@@ -47,9 +38,10 @@ void build_fig5(const FigureContext& ctx) {
     std::vector<double> H, a, e, e_fixed;
     for (const auto& run : ctx.runs) {
       H.push_back(run.H_over_Rs);
-      a.push_back(realisation_values(run, "a", "values", n)[k]);
-      e.push_back(realisation_values(run, "a", "errors", n)[k]);
-      e_fixed.push_back(realisation_values(run, "a", "errors_fixed", n)[k]);
+      const auto& q = run.ensemble.at("numbers").at("a");
+      a.push_back(number_at(q.at("values"), k));
+      e.push_back(number_at(q.at("errors"), k));
+      e_fixed.push_back(number_at(q.at("errors_fixed"), k));
     }
     const auto f = analysis::fit_onset(H, a, e);
     const auto f_fixed = analysis::fit_onset(H, a, e_fixed);
@@ -95,7 +87,7 @@ void build_fig5(const FigureContext& ctx) {
                   "plot " + pooled_plot(csv.string(), 10, "pt 7 ps 0.8", "lc rgb '#b2182b'", "a (axial)") + ", \\\n     " +
                   pooled_plot(csv.string(), 14, "pt 8 ps 0.8", "lc rgb '#1b7837'", "{/Symbol w}_0 (surface)") +
                   (curve.empty() ? "" : ", \\\n     " + curve) + "\nunset multiplot\n";
-  const std::string note = "set label 9 '" + error_bar_note(ctx) + "; H*: mean and standard error of the fits of the realisations' "
+  const std::string note = "set label 9 '" + error_bar_note(ctx, true) + "; H*: mean and standard error of the fits of the realisations' "
                            "at screen 0.99, screen 0.982 right font ',12'\n";
   render(ctx, note + s, "Fig. 5: widths and offset versus H");
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "apps/json_numbers.hpp"
 #include "core/revision.hpp"
 #include "io/gnuplot.hpp"
 #include "io/pdf_info.hpp"
@@ -65,28 +66,19 @@ void render(const FigureContext& ctx, const std::string& script, const std::stri
                          {"Subject", ctx.provenance[1]}, {"Keywords", ctx.provenance[2]}, {"Author", "shear3d"}});
 }
 
-namespace {
-double as_number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; }
-std::vector<double> as_numbers(const nlohmann::json& j) {
-  std::vector<double> out;
-  for (const auto& v : j) out.push_back(as_number(v));
-  return out;
-}
-}  // namespace
-
 Pooled pooled(const FigureRun& run, const std::string& quantity) {
   const auto& numbers = run.ensemble.at("numbers");
   if (!numbers.contains(quantity)) throw std::runtime_error("ensemble " + run.label + " has no number '" + quantity + "'");
   const auto& q = numbers.at(quantity);
-  return {as_number(q.at("mean")), as_number(q.at("sem")), as_number(q.at("within")), as_number(q.at("n"))};
+  return {number_or_nan(q.at("mean")), number_or_nan(q.at("sem")), number_or_nan(q.at("within")), number_or_nan(q.at("n"))};
 }
 
 PooledBins pooled_bins(const FigureRun& run, const std::string& which) {
   const auto& j = which == "field" ? run.ensemble.at("field") : run.ensemble.at("profiles").at(which);
   PooledBins b;
-  if (j.contains("x")) b.x = as_numbers(j.at("x"));
-  b.mean = as_numbers(j.at("mean")), b.sem = as_numbers(j.at("sem")), b.within = as_numbers(j.at("within"));
-  b.n = as_numbers(j.at("n"));
+  if (j.contains("x")) b.x = numbers_of(j.at("x"));
+  b.mean = numbers_of(j.at("mean")), b.sem = numbers_of(j.at("sem")), b.within = numbers_of(j.at("within"));
+  b.n = numbers_of(j.at("n"));
   return b;
 }
 
@@ -105,8 +97,9 @@ std::string pooled_plot(const std::string& csv, int c, const std::string& point,
          ") : NaN) with points pt 2 ps 1.2 " + colour + " notitle";
 }
 
-std::string error_bar_note(const FigureContext& ctx) {
-  return "error bars: standard error over " + std::to_string(ctx.realisations) + " realisations; x: a single realisation";
+std::string error_bar_note(const FigureContext& ctx, bool crosses) {
+  return "error bars: standard error over " + std::to_string(ctx.realisations) + " realisations" +
+         (crosses ? "; x: a single realisation" : "");
 }
 
 }  // namespace dem::app::figures

@@ -65,7 +65,8 @@ void push_pooled(std::vector<double>& row, const Pooled& p);
 // the points with n >= 2 and their standard errors as error bars, and those only one realisation has
 // as a cross of the same colour without a bar (there is no spread to show).
 std::string pooled_plot(const std::string& csv, int c, const std::string& point, const std::string& colour, const std::string& title);
-// "error bars: standard error over n realisations" for keys and captions.
-std::string error_bar_note(const FigureContext& ctx);
+// "error bars: standard error over n realisations" for keys and captions; `crosses`: the figure draws
+// single-realisation numbers as crosses (pooled_plot), and the note says so.
+std::string error_bar_note(const FigureContext& ctx, bool crosses);
 
 }  // namespace dem::app::figures
