@@ -17,8 +17,12 @@ add_library(shear3d_physics STATIC
   sim/simulation.cpp
   measure/block_average.cpp
   measure/blocking.cpp
+  measure/height_profile.cpp
   measure/omega_field.cpp
   scene/bottom_layer.cpp
+  scene/cell_bottom.cpp
+  scene/layer_clearance.cpp
+  scene/random_bottom.cpp
   scene/insertion.cpp
   scene/packing.cpp
   scene/cell_run.cpp
@@ -48,6 +52,7 @@ add_library(shear3d_io STATIC
   io/snapshot_writer.cpp
   io/checkpoint.cpp
   io/lammps_data.cpp
+  io/lammps_chunks.cpp
   io/text_file.cpp
   io/packing_attributes.cpp
   io/gnuplot.cpp
@@ -91,7 +96,7 @@ target_include_directories(shear3d_revision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(shear3d_revision shear3d_revision_file)
 
 # The command-line application: build/bin/shear3d.
-add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp apps/start_state.cpp apps/cost_estimate.cpp
+add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp apps/start_state.cpp apps/cost_estimate.cpp apps/bottom_command.cpp apps/import_lammps_command.cpp
                        apps/plan_command.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp apps/pool_command.cpp
                        apps/figures/figure_context.cpp apps/figures/builders.cpp apps/figures/fig1.cpp
                        apps/figures/fig2.cpp apps/figures/fig3.cpp apps/figures/fig4.cpp apps/figures/fig5.cpp)

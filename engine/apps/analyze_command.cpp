@@ -1,6 +1,11 @@
 // `shear3d analyze DIR/run.h5 [--out FILE]`: the numbers a run contributes to the figures, as JSON
 // (analysis.json). Ratios are omega/Omega; errors are standard errors from the blocking analysis.
 //   file, run_id, split_radius, H (fill height, d), H_over_Rs, H_s (from the packing fraction, d)
+//   H_measured, H_measured_over_Rs   the free surface H_m averaged over the run: where phi(h) falls to half
+//                                    its bulk value (bulk_fraction); H and H_m both count from the tops of
+//                                    the bottom grains (h = 0)
+//   bottom                           geometry.bottom
+//   layering {h_edges, density}      grain centres per d^3 in 0.1 d slices (r < R_out - 1 d), n(h)
 //   omega0_over_Omega, omega0_err    mean of the surface bins with r < axis_radius (the axis)
 //   surface_fit {amplitude, amplitude_err, R_c, R_c_err, R_c_over_Rs, W, W_err, chi2_per_dof, converged, ok}
 //                                    or {ok: false, error} when there is nothing to fit
@@ -24,6 +29,7 @@
 #include "analysis/ensemble.hpp"
 #include "analysis/profile_fits.hpp"
 #include "apps/commands.hpp"
+#include "apps/json_numbers.hpp"
 #include "core/error.hpp"
 #include "io/run_file.hpp"
 #include "io/text_file.hpp"
@@ -155,6 +161,11 @@ int analyze_command(const std::string& run_file, const std::string& out_file) {
   out["H"] = c.H;
   out["H_over_Rs"] = c.H / c.rs;
   out["H_s"] = d.packing.surface_height;
+  out["H_measured"] = finite_or_null(d.heights.free_surface_height);
+  out["H_measured_over_Rs"] = finite_or_null(d.heights.free_surface_height / c.rs);
+  out["bulk_fraction"] = finite_or_null(d.heights.bulk_fraction);
+  out["bottom"] = cfg.contains("bottom") ? cfg.at("bottom").get<std::string>() : std::string("rings");
+  out["layering"] = {{"h_edges", d.heights.density_edges}, {"density", d.heights.density}};
   out.update(fit_profiles(d, c, d.surface.omega_err, d.axial.omega_err));
   out["fixed_block_errors"] = fit_errors(fit_profiles(d, c, d.surface.omega_err_fixed, d.axial.omega_err_fixed));
   out["correlation"] = correlation(d);

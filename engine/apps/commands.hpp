@@ -49,6 +49,12 @@ struct BenchArgs : SpecArgs {
 int run_command(const RunArgs& args);
 int bench_command(const BenchArgs& args);
 int check_command(const SpecArgs& args);
+int bottom_command(const SpecArgs& args);
+struct ImportLammpsArgs : SpecArgs {
+  std::string pack, chunks, out_dir, id;
+  bool grid = false;
+};
+int import_lammps_command(const ImportLammpsArgs& args);  // LAMMPS's fix ave/chunk output as a run  // the rough bottom and its roughness, as JSON
 int pack_command(const PackArgs& args);
 // A run's figure numbers as JSON, to stdout or (atomically) to out_file.
 int analyze_command(const std::string& run_file, const std::string& out_file = "");

@@ -13,7 +13,8 @@
 namespace dem::app {
 
 CostEstimate estimate_cost(const scene::CellConfig& c) {
-  // The bottom exactly (it is cheap to lay), the mobile grains from the fill volume.
+  // The bottom as rings (cheap to lay; a random bottom has about as many grains, 1.0 against ~1.02
+  // per d^2, and laying it means settling a pack), the mobile grains from the fill volume.
   ParticleStore bottom;
   Rng rng(c.seed);
   scene::add_ring_bottom(bottom, {c.split_radius, c.outer_radius, c.bottom_diameter, -0.5 * c.bottom_diameter}, rng, 0);

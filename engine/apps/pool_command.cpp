@@ -2,7 +2,8 @@
 // RESULTS/ensemble/<label>.json. Every figure, the claims report and the regression read these files,
 // never the runs a second time. Layout (documented for users in figures/README.md):
 //   H, H_over_Rs, label, realisations (planned), runs [{id, realisation, seed}]
-//   numbers.<quantity> = {mean, sem, sd, n, within, within_fixed, values[k], errors[k], errors_fixed[k]}
+//   numbers.<quantity> (H_measured_over_Rs: the free surface H_m of each run; omega0_over_Omega, amplitude,
+//     R_c_over_Rs, R_c_max_shear_over_Rs, W_over_Rs, a, sigma_over_Rs) = {mean, sem, sd, n, within, within_fixed, values[k], errors[k], errors_fixed[k]}
 //     mean, sem, sd, n: over the realisations with a value (sem = sd/sqrt(n): the error bars);
 //     within: mean of the realisations' within-run (blocking) errors; within_fixed: the same from
 //     fixed blocks (the estimate before blocking analysis, for comparison); values/errors: per
@@ -10,7 +11,8 @@
 //   axial_decay = {decaying, known, pooled, pooled_lowest, values[k]}: realisations whose axial profile
 //     falls below 0.9 Omega, of those with a profile, whether the pooled profile does (and its lowest
 //     omega/Omega), and per realisation (null: no profile)
-//   profiles.surface / profiles.axial = {x (bin centres, d), mean, sem, n, within} of omega/Omega
+//   profiles.surface / profiles.axial = {x (bin centres, d), mean, sem, n, within} of omega/Omega;
+//   profiles.layering = the same of n(h), grain centres per d^3 (x: h, d; within 0)
 //   field = {r_edges, h_edges (d), n_r, n_h, mean, sem, n, within} of omega/Omega, [h][r] row-major
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -52,6 +54,7 @@ struct Quantity {
 };
 
 const Quantity kQuantities[] = {
+    {"H_measured_over_Rs", "", "H_measured_over_Rs", "", "", false},
     {"omega0_over_Omega", "", "omega0_over_Omega", "omega0_err", "omega0_err", false},
     {"amplitude", "surface_fit", "amplitude", "amplitude_err", "amplitude_err", false},
     {"R_c_over_Rs", "surface_fit", "R_c", "R_c_err", "R_c_err", true},
@@ -112,7 +115,8 @@ int pool_command(const std::string& plan_path, const std::string& label) {
   std::vector<std::vector<double>> values(nq), errors(nq), fixed(nq);
   int decaying = 0, known = 0;
   nlohmann::json decay_values = nlohmann::json::array();
-  BinPool surface, axial, field;
+  BinPool surface, axial, field, layering;
+  std::vector<double> layering_x;
   std::vector<double> surface_x, axial_x, r_edges, h_edges;
   std::size_t n_r = 0, n_h = 0;
   for (const auto& id_json : height->at("runs")) {
@@ -139,6 +143,12 @@ int pool_command(const std::string& plan_path, const std::string& label) {
     const double omega = nlohmann::json::parse(d.config_json).at("omega").get<double>();
     add_profile(surface, surface_x, d.surface, omega);
     add_profile(axial, axial_x, d.axial, omega);
+    // n(h): the grain-centre density of every realisation (no within-run error: 0).
+    layering.resize(d.heights.density.size());
+    if (layering_x.empty())
+      for (std::size_t i = 0; i + 1 < d.heights.density_edges.size(); ++i)
+        layering_x.push_back(0.5 * (d.heights.density_edges[i] + d.heights.density_edges[i + 1]));
+    for (std::size_t i = 0; i < d.heights.density.size(); ++i) layering.add(i, d.heights.density[i], 0.0);
     // Bins are fixed by dr, dh and the cell, from h = 0 up: realisations share every bin they both have.
     if (d.n_h > n_h) n_h = d.n_h, h_edges = d.h_edges;
     n_r = d.n_r, r_edges = d.r_edges;
@@ -159,6 +169,8 @@ int pool_command(const std::string& plan_path, const std::string& label) {
   out["profiles"] = {{"surface", surface_json}, {"axial", axial_json}};
   out["profiles"]["surface"]["x"] = surface_x;
   out["profiles"]["axial"]["x"] = axial_x;
+  out["profiles"]["layering"] = layering.json();
+  out["profiles"]["layering"]["x"] = layering_x;
   out["field"] = field.json();
   out["field"]["r_edges"] = r_edges;
   out["field"]["h_edges"] = h_edges;

@@ -77,6 +77,17 @@ int main(int argc, char** argv) {
   pack_cmd->add_option("--expect-id", pack.expect_id, "fail (exit 2) unless the spec resolves to this pack id (batches)");
   pack_cmd->add_flag("--quiet", pack.quiet, "no progress on stderr");
 
+  app::SpecArgs bottom;
+  auto* bottom_cmd = spec_command(cli, "bottom", "the spec's rough bottom measured: grains per d^2, clearance, height spread (JSON)", bottom);
+
+  app::ImportLammpsArgs import_lammps;
+  auto* import_cmd = spec_command(cli, "import-lammps", "LAMMPS's chunk averages of a run as DIR/run.h5 (bench/validate-lammps)", import_lammps);
+  import_cmd->add_option("--pack", import_lammps.pack, "the pack LAMMPS started from (exported with export-lammps)")->required();
+  import_cmd->add_flag("--grid", import_lammps.grid, "print the bins and sampling LAMMPS must use, as shell assignments");
+  import_cmd->add_option("--chunks", import_lammps.chunks, "prefix of the fix ave/chunk files (PREFIX.field, .surface, .axial)");
+  import_cmd->add_option("--out", import_lammps.out_dir, "run directory to write run.h5 into");
+  import_cmd->add_option("--id", import_lammps.id, "the run id to record");
+
   app::PlanArgs plan;
   auto* plan_cmd = cli.add_subcommand("plan", "expand experiments/ with a preset into RESULTS/plan.mk and manifests");
   plan_cmd->add_option("experiments", plan.experiments, "directory with cell.toml, sweep.toml, fig*.toml")
@@ -185,6 +196,8 @@ int main(int argc, char** argv) {
     if (*reference_cmd) return app::make_reference_command(reference_seeds, reference_out);
     if (*analyze_cmd) return app::analyze_command(analyze_file, analyze_out);
     if (*export_cmd) return app::export_lammps_command(export_in, export_out);
+    if (*bottom_cmd) return app::bottom_command(bottom);
+    if (*import_cmd) return app::import_lammps_command(import_lammps);
     if (*check_cmd) {
       check.argv0 = argv[0];
       return app::check_command(check);

@@ -199,7 +199,7 @@ measure::BlockRatio::State get_block(const H5File& f, const std::string& g) {
 
 // /field attribute `accumulators`: 2 since the blocking analysis (absent before). The averages of an
 // older checkpoint cannot be continued.
-constexpr std::int64_t kFieldAccumulators = 2;
+constexpr std::int64_t kFieldAccumulators = 3;  // 3: with the height profiles
 
 }  // namespace
 
@@ -241,6 +241,9 @@ void write_cell_checkpoint(const std::filesystem::path& path, const scene::CellC
     put_doubles(f, "/field/field_count", k.field.field_count);
     put_doubles(f, "/field/surface_count", k.field.surface_count);
     put_doubles(f, "/field/axial_count", k.field.axial_count);
+    f.set_attribute("/field", "height_samples", static_cast<std::int64_t>(k.field.heights.samples));
+    put_doubles(f, "/field/height_volume", k.field.heights.volume);
+    put_doubles(f, "/field/height_centres", k.field.heights.centres);
     f.close();
   }
   out.commit();
@@ -261,7 +264,7 @@ scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, st
       f.has_attribute("/field", "accumulators") ? f.read_attribute_int64("/field", "accumulators") : 1;
   if (k.stage == "average" && accumulators != kFieldAccumulators)
     throw std::runtime_error(path.string() + ": its averages were written by an older shear3d (without the blocking "
-                             "analysis) and cannot be resumed");
+                             "analysis or the height profiles) and cannot be resumed");
   k.field.field = get_block(f, "/field/field");
   k.field.surface = get_block(f, "/field/surface");
   k.field.axial = get_block(f, "/field/axial");
@@ -270,6 +273,11 @@ scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, st
   k.field.field_count = get_doubles(f, "/field/field_count");
   k.field.surface_count = get_doubles(f, "/field/surface_count");
   k.field.axial_count = get_doubles(f, "/field/axial_count");
+  if (k.stage == "average") {
+    k.field.heights.samples = f.read_attribute_int64("/field", "height_samples");
+    k.field.heights.volume = get_doubles(f, "/field/height_volume");
+    k.field.heights.centres = get_doubles(f, "/field/height_centres");
+  }
   return k;
 }
 

@@ -16,7 +16,7 @@ namespace {
 using scene::CellConfig;
 
 constexpr const char* kFormat = "shear3d-run";
-constexpr std::int64_t kFormatVersion = 2;
+constexpr std::int64_t kFormatVersion = 3;
 
 // Every CellConfig field, once: f(section, name, value) with section "" (top level), "contact" or
 // "guard". Both the JSON and the /parameters attributes come from this list.
@@ -26,6 +26,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "outer_radius", c.outer_radius);
   f("", "fill_height", c.fill_height);
   f("", "bottom_diameter", c.bottom_diameter);
+  f("", "bottom", c.bottom);
   f("", "floor", c.floor);
   f("", "diameter", c.diameter);
   f("", "polydispersity", c.polydispersity);
@@ -60,7 +61,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "seed", c.seed);
 }
 // A new CellConfig field changes its size: add it to visit_config, then update this number.
-static_assert(sizeof(CellConfig) == 312, "CellConfig changed: record the new field in visit_config");
+static_assert(sizeof(CellConfig) == 352, "CellConfig changed: record the new field in visit_config");
 
 std::string config_json(const CellConfig& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -110,6 +111,8 @@ void validate(const measure::OmegaResult& o) {
   for (const auto* v : {&o.surface_omega, &o.surface_err, &o.surface_err_fixed, &o.surface_tau_int, &o.surface_plateau,
                         &o.surface_count})
     require_size(*v, nr, "surface profile");
+  if (o.heights.phi.size() + 1 != o.heights.phi_edges.size() || o.heights.density.size() + 1 != o.heights.density_edges.size())
+    throw std::runtime_error("write_run_file: the height profiles need one more edge than values");
   for (const auto* v : {&o.axial_omega, &o.axial_err, &o.axial_err_fixed, &o.axial_tau_int, &o.axial_plateau, &o.axial_count})
     require_size(*v, nh, "axial profile");
 }
@@ -188,6 +191,14 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   write_with_unit(f, "/profiles/axial/plateau", o.axial_plateau, {nh}, "1");
   write_with_unit(f, "/profiles/axial/count", o.axial_count, {nh}, "grains per sample");
 
+  f.create_group("/profiles/height");
+  f.set_attribute("/profiles/height", "free_surface_height", o.heights.free_surface_height);
+  f.set_attribute("/profiles/height", "bulk_fraction", o.heights.bulk_fraction);
+  write_with_unit(f, "/profiles/height/phi_edges", o.heights.phi_edges, {o.heights.phi_edges.size()}, "d");
+  write_with_unit(f, "/profiles/height/phi", o.heights.phi, {o.heights.phi.size()}, "1");
+  write_with_unit(f, "/profiles/height/density_edges", o.heights.density_edges, {o.heights.density_edges.size()}, "d");
+  write_with_unit(f, "/profiles/height/density", o.heights.density, {o.heights.density.size()}, "1/d^3");
+
   f.create_group("/packing");
   write_packing_attributes(f, "/packing", r.packing);
 
@@ -255,7 +266,7 @@ RunFileData read_run_file(const std::filesystem::path& path) {
   if (d.format_version < kFormatVersion)
     throw std::runtime_error("read_run_file: " + path.string() + " has format_version " +
                              std::to_string(d.format_version) + ": written by an older shear3d, re-run it (format " +
-                             std::to_string(kFormatVersion) + " adds the blocking-analysis errors and correlation times)");
+                             std::to_string(kFormatVersion) + " adds the height profiles and the measured free surface)");
   if (d.format_version != kFormatVersion)
     throw std::runtime_error("read_run_file: " + path.string() + " has format_version " +
                              std::to_string(d.format_version) + ", this build reads " + std::to_string(kFormatVersion) +
@@ -298,6 +309,12 @@ RunFileData read_run_file(const std::filesystem::path& path) {
   d.surface_depth = f.read_attribute_double("/profiles/surface", "surface_depth");
   d.axis_radius = f.read_attribute_double("/profiles/axial", "axis_radius");
 
+  d.heights.free_surface_height = f.read_attribute_double("/profiles/height", "free_surface_height");
+  d.heights.bulk_fraction = f.read_attribute_double("/profiles/height", "bulk_fraction");
+  d.heights.phi_edges = read_vector(f, "/profiles/height/phi_edges");
+  d.heights.phi = read_vector(f, "/profiles/height/phi", d.heights.phi_edges.size() - 1);
+  d.heights.density_edges = read_vector(f, "/profiles/height/density_edges");
+  d.heights.density = read_vector(f, "/profiles/height/density", d.heights.density_edges.size() - 1);
   d.packing = read_packing_attributes(f, "/packing");
 
   d.drive_torque = f.read_attribute_double("/drive", "torque");

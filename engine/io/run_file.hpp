@@ -10,15 +10,15 @@
 // not much shorter than a block). `*tau_int` is the integrated autocorrelation time (tau) in the convention
 // var(mean) = 2 tau_int var(sample) / T over the averaging time T (white noise: sample_interval / 2);
 // `*plateau` 1 where the blocking found its plateau, 0 where not (its error is then the largest blocked one,
-// and tau_int a lower bound) or the bin is empty. Format 1 files are refused (re-run them).
-//   /                  attrs  format = "shear3d-run", format_version = 2, code_revision, seed (uint64),
+// and tau_int a lower bound) or the bin is empty. Files of older formats are refused (re-run them).
+//   /                  attrs  format = "shear3d-run", format_version = 3, code_revision, seed (uint64),
 //                             started_utc, finished_utc (ISO 8601 strings), wall_s (s, whole run),
 //                             particle_steps_per_s (driven stages), effects (active physics),
 //                             command_line, neighbor_builds, resumed_from_step (-1: not resumed),
 //                             run_id (hash of the resolved physics), initial (where the grains came
 //                             from: "settle", "pack <id> (<file>)", "state <file> ...", "lammps <file>")
 //   /parameters        attrs  every CellConfig field by name (split_radius, outer_radius, fill_height,
-//                             bottom_diameter, floor (0/1), diameter, polydispersity, normal_law (string),
+//                             bottom_diameter, bottom (string), floor (0/1), diameter, polydispersity, normal_law (string),
 //                             k_n, k_t, gamma_n, gamma_t, mu, mu_wall, omega, gravity, dt, skin,
 //                             sort_every_rebuilds, guard_max_overlap_ratio, guard_max_speed,
 //                             guard_escape_margin, settle_ke_threshold, settle_max_time,
@@ -44,6 +44,11 @@
 //   /profiles/axial    attrs axis_radius (d)
 //                      h_centers [n_h] (d), omega, omega_err, omega_err_fixed [n_h] (sqrt(g/d)),
 //                      tau_int [n_h] (tau), plateau [n_h] (1), count [n_h]
+//   /profiles/height   attrs free_surface_height (H_m: where phi(h) falls to half its bulk value, d),
+//                            bulk_fraction (phi's mean over the middle half of the pack)
+//                      phi_edges [n + 1] (d, 0.05 d slices from h = 0), phi [n] (1: exact slices of the
+//                      mobile grains over pi R_out^2); density_edges [m + 1] (d, 0.1 d from h = -1 d),
+//                      density [m] (grain centres per d^3 at r < R_out - 1 d): measure/height_profile.hpp
 //   /packing           attrs mobile, frozen, bulk_fraction (1), surface_height (H_s = grain volume /
 //                            (bulk fraction x cell area), d; rough in packs a few grains deep), top_centre (d)
 //   /settle            attrs time (tau), ke_per_grain (m g d)
@@ -96,6 +101,7 @@ struct RunFileData {
   RunProfile surface, axial;
   double surface_depth = 0.0, axis_radius = 0.0;
   scene::PackingStats packing;
+  measure::HeightProfileResult heights;  // /profiles/height
   double drive_torque = 0.0, drive_torque_err = 0.0, drive_torque_err_fixed = 0.0, drive_torque_tau_int = 0.0;
   double drive_torque_plateau = 0.0;
   long samples = 0, blocks = 0;

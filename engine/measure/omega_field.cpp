@@ -13,7 +13,8 @@ OmegaField::OmegaField(OmegaGrid grid, long samples_per_block, double sample_int
       nr_(std::max(1, static_cast<int>(std::ceil(grid.r_max / grid.dr - 1e-9)))),
       nh_(std::max(1, static_cast<int>(std::ceil(grid.h_max / grid.dh - 1e-9)))),
       samples_per_block_(std::max(1L, samples_per_block)),
-      sample_interval_(sample_interval) {
+      sample_interval_(sample_interval),
+      heights_(HeightProfileGrid{grid.r_max, grid.h_max, grid.z_bottom}) {
   const auto n_field = static_cast<std::size_t>(nr_) * static_cast<std::size_t>(nh_);
   field_.resize(n_field);
   surface_.resize(static_cast<std::size_t>(nr_));
@@ -60,6 +61,7 @@ void OmegaField::observe(const Simulation& sim) {
   for (std::size_t i = 0; i < p.n_frozen; ++i)
     if (p.family[i] == Family::frozen_rotating) tz += p.x[i].x * p.f[i].y - p.x[i].y * p.f[i].x + p.t[i].z;
   torque_.add(0, tz, 1.0);
+  heights_.add_sample(p);
 
   for (auto* acc : {&field_, &surface_, &axial_, &torque_}) acc->end_sample();
   if (++samples_ % samples_per_block_ == 0)
@@ -68,7 +70,7 @@ void OmegaField::observe(const Simulation& sim) {
 
 OmegaField::State OmegaField::state() const {
   return {field_.state(), surface_.state(), axial_.state(), torque_.state(), volume_, field_count_, surface_count_,
-          axial_count_, samples_};
+          axial_count_, samples_, heights_.state()};
 }
 
 void OmegaField::restore(const State& s) {
@@ -81,6 +83,7 @@ void OmegaField::restore(const State& s) {
   torque_.restore(s.torque);
   volume_ = s.volume, field_count_ = s.field_count, surface_count_ = s.surface_count, axial_count_ = s.axial_count;
   samples_ = s.samples;
+  heights_.restore(s.heights);
 }
 
 OmegaResult OmegaField::result() const {
@@ -135,6 +138,7 @@ OmegaResult OmegaField::result() const {
   out.drive_torque_err_fixed = t.error_fixed[0];
   out.drive_torque_tau_int = tau_int(t.inefficiency)[0];
   out.drive_torque_plateau = t.plateau[0];
+  out.heights = heights_.result();
   return out;
 }
 

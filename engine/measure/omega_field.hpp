@@ -4,7 +4,7 @@
 // velocity of the rigid rotation with the bin's angular momentum (the least-squares fit to its momenta). It is well defined on the axis,
 // where <v_theta / r> is not. Alongside: the surface-layer profile omega(r) (grains with
 // h > H_s - surface_depth), the axial profile omega(h) (grains with r < axis_radius), the packing
-// fraction per bin (centre-counted), and the torque the grains exert on the rotating disk.
+// fraction per bin (centre-counted), the height profiles (height_profile.hpp), and the torque the grains exert on the rotating disk.
 // Heights h are measured from the top of the bottom layer.
 #pragma once
 
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "measure/block_average.hpp"
+#include "measure/height_profile.hpp"
 #include "sim/observer.hpp"
 
 namespace dem::measure {
@@ -48,6 +49,7 @@ struct OmegaResult {
   double sample_interval = 0.0;                  // tau between samples (NaN: not given)
   long samples = 0;
   long blocks = 0;                               // fixed blocks
+  HeightProfileResult heights;                   // phi(h), the free-surface height H_m, n(h)
 };
 
 class OmegaField final : public Observer {
@@ -66,6 +68,7 @@ class OmegaField final : public Observer {
     BlockRatio::State field, surface, axial, torque;
     std::vector<double> volume, field_count, surface_count, axial_count;
     long samples = 0;
+    HeightProfile::State heights;
   };
   State state() const;
   void restore(const State& s);  // for a field with the same grid
@@ -79,6 +82,7 @@ class OmegaField final : public Observer {
   BlockRatio field_, surface_, axial_, torque_;
   std::vector<double> volume_;       // summed grain volume per field bin
   std::vector<double> field_count_, surface_count_, axial_count_;
+  HeightProfile heights_;
 };
 
 }  // namespace dem::measure

@@ -17,6 +17,9 @@ struct CellConfig {
   double outer_radius = 1.3018 * 10.0;      // R_out, d (the paper: R_out = 1.3018 R_s)
   double fill_height = 4.0;                 // H, d: mobile grains with centres above are removed
   double bottom_diameter = 1.0;             // diameter of the frozen bottom grains, d
+  // The rough bottom: "rings" (concentric rings, scene/bottom_layer.hpp) or "random" (the floor layer of
+  // a settled random pack with its holes filled, scene/random_bottom.hpp). Its tops lie at h = 0.
+  std::string bottom = "rings";
   bool floor = true;                        // a flat frictional floor under the bottom layer
   // grains
   double diameter = 1.0;                    // mean diameter, d

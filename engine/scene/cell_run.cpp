@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "scene/bottom_layer.hpp"
+#include "scene/cell_bottom.hpp"
 #include "scene/insertion.hpp"
 
 namespace dem::scene {
@@ -62,6 +62,7 @@ SimulationParams simulation_params(const CellConfig& c) {
   s.sort_every_rebuilds = c.sort_every_rebuilds;
   s.contact = c.contact;
   s.guard = c.guard;
+  s.guard.bottom_top = 0.0;  // h = 0: the tops of the bottom grains, whichever bottom
   s.walls.cylinder = walls::CylinderWall{c.outer_radius};
   // The floor touches the bottom grains' undersides: it only ever meets a grain that got through.
   if (c.floor) s.walls.floor = walls::PlaneWall{-c.bottom_diameter};
@@ -71,8 +72,7 @@ SimulationParams simulation_params(const CellConfig& c) {
 Simulation build_cell(const CellConfig& c, SettleReport* settle_report, const ProgressFn& progress, Domain* domain) {
   Rng rng(c.seed);
   ParticleStore p;
-  BottomLayerParams bottom{c.split_radius, c.outer_radius, c.bottom_diameter, -0.5 * c.bottom_diameter};
-  const std::size_t n_bottom = add_ring_bottom(p, bottom, rng, 0);
+  const std::size_t n_bottom = add_cell_bottom(p, c, rng);
 
   // Enough grains for the fill height at a settled packing fraction of ~0.60, plus a margin; the
   // surplus is trimmed away after settling.

@@ -27,6 +27,13 @@ void StabilityGuard::fail(const std::string& what, const ParticleStore& p, long 
   };
   describe(a);
   if (b) describe(*b);
+  if (const auto ground = ground_at_split(p, a, b)) {
+    os << "  grain ground at the split between rotating and resting bottom grains: grain id " << p.id[*ground]
+       << (p.x[*ground].z < params_.bottom_top ? " has sunk below the bottom layer's top (z = " : " touches both (z = ")
+       << p.x[*ground].z << "). The bottom has a hole a grain fits into at r = R_s; a smaller time step will not "
+       << "help: close the bottom's holes (geometry.bottom = \"rings\", or \"random\" with its holes filled)";
+    throw StabilityError(os.str());
+  }
   // Suggest a step resolving the fastest impact seen with ~50 steps per contact (and at least halving).
   const double v = std::isfinite(speed) && speed > 0 ? speed : 1.0;
   const double tc = contact_time(contact_, v, 0.5, 1.0);
@@ -34,6 +41,24 @@ void StabilityGuard::fail(const std::string& what, const ParticleStore& p, long 
   os << "  dt = " << dt << "; a Hertz contact at v = " << v << " d/tau lasts about " << tc
      << " tau: try dt <= " << suggest << " (or check the initial overlaps and stiffness)";
   throw StabilityError(os.str());
+}
+
+std::optional<std::size_t> StabilityGuard::ground_at_split(const ParticleStore& p, std::size_t a,
+                                                           std::optional<std::size_t> b) const {
+  for (const std::optional<std::size_t> c : {std::optional<std::size_t>(a), b}) {
+    if (!c || *c >= p.size() || is_frozen(p.family[*c])) continue;
+    const std::size_t i = *c;
+    if (p.x[i].z < params_.bottom_top) return i;
+    bool rotating = false, resting = false;
+    for (std::size_t j = 0; j < p.n_frozen; ++j) {
+      const double reach = p.radius[i] + p.radius[j];
+      const Vec3 dx = p.x[i] - p.x[j];
+      if (dot(dx, dx) >= reach * reach) continue;
+      (p.family[j] == Family::frozen_rotating ? rotating : resting) = true;
+    }
+    if (rotating && resting) return i;
+  }
+  return std::nullopt;
 }
 
 void StabilityGuard::check_step(const ParticleStore& p, long step, double dt, const integrate::SpeedReport& speed,

@@ -2,8 +2,12 @@
 // Checked every step (cheap: the maxima come out of loops that run anyway): any NaN/Inf speed, a speed
 // above max_speed, an overlap above max_overlap_ratio * d. Checked at every neighbour rebuild: a mobile
 // grain outside the cell (beyond the cylinder wall or below the floor).
+// The diagnosis names the cause it can see: a mobile grain that touches frozen grains of both families
+// (rotating and resting) or has sunk below the bottom layer's top is being ground at the split, which no
+// time step cures, so no time step is proposed then.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -19,6 +23,9 @@ struct GuardParams {
   double max_overlap_ratio = 0.05;  // delta / d
   double max_speed = 20.0;          // d / tau; nothing in a settled, sheared cell comes near it
   double escape_margin = 1.0;       // d beyond a wall before a grain counts as escaped
+  // z of the top of the frozen bottom layer (set by the scene, not a spec key): a mobile grain with its
+  // centre below it has sunk into the layer.
+  double bottom_top = -std::numeric_limits<double>::infinity();
 };
 
 class StabilityGuard {
@@ -38,6 +45,8 @@ class StabilityGuard {
   static double contact_time(const contact::ContactParams& c, double v, double m_eff, double d);
 
  private:
+  // The mobile one of grains a, b if it is being ground at the split (see above).
+  std::optional<std::size_t> ground_at_split(const ParticleStore& p, std::size_t a, std::optional<std::size_t> b) const;
   [[noreturn]] void fail(const std::string& what, const ParticleStore& p, long step, double dt,
                          std::size_t a, std::optional<std::size_t> b, double speed) const;
   GuardParams params_;

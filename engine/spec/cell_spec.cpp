@@ -94,6 +94,14 @@ const std::vector<KeyDef>& keys() {
       [](Values& v) -> double& { return v.cell.fill_height; }, 0.0, kInf, true, Kind::length);
     R("geometry", "bottom_diameter", "d", "diameter of the frozen bottom grains",
       [](Values& v) -> double& { return v.cell.bottom_diameter; }, 0.5, 2.0, false);
+    {
+      KeyDef k{"geometry", "bottom", Kind::text, "-",
+               "the rough bottom: \"rings\" (frozen grains in concentric rings) or \"random\" (the floor layer of a "
+               "settled random pack, holes filled); tops at h = 0 either way",
+               {}, {}, {}, [](Values& v) -> std::string& { return v.cell.bottom; }};
+      k.choices = {"rings", "random"};
+      t.push_back(k);
+    }
     t.push_back({"geometry", "floor", Kind::boolean, "-", "flat frictional floor under the bottom layer", {}, {},
                  [](Values& v) -> bool& { return v.cell.floor; }, {}});
     R("grains", "diameter", "d", "mean grain diameter", [](Values& v) -> double& { return v.cell.diameter; }, 0.5, 2.0,
@@ -511,7 +519,7 @@ constexpr const char* kStepArithmetic = "\n[engine]\nstep_arithmetic = 2\n";
 // Enters every run id (not the pack id): bump it when a run measures or records its fields differently
 // for the same spec, so that older run.h5 files are not reused as this code's. 2: errors by blocking
 // analysis, correlation times recorded.
-constexpr const char* kMeasurement = "\n[engine]\nmeasurement = 2\n";
+constexpr const char* kMeasurement = "\n[engine]\nmeasurement = 3\n";
 
 // FNV-1a, 64 bit (Fowler, Noll, Vo): deterministic everywhere, enough to tell specs apart.
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 0xcbf29ce484222325ULL) {

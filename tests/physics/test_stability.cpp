@@ -175,3 +175,43 @@ TEST(Stability, GrainWedgedAtTheSplitStaysBoundedUnderTheDrive) {
 
 }  // namespace
 }  // namespace dem
+
+namespace dem {
+namespace {
+
+TEST(Stability, GrainGroundAtASparseSplitIsDiagnosedAsSuch) {
+  // The rings bottom made sparse near the split (every other grain of the three rings around R_s
+  // removed): holes a grain drops through to the floor, in the bottom's plane, between rotating and
+  // resting bottom grains. Turned fast (Omega = 0.5), a grain there is crushed; the guard must say so,
+  // and must not propose a time step (none would help).
+  scene::CellConfig c;
+  c.split_radius = 4.0;
+  c.outer_radius = 1.3018 * 4.0;
+  ParticleStore p;
+  Rng rng(7);
+  scene::add_ring_bottom(p, {c.split_radius, c.outer_radius, 1.0, -0.5}, rng, 0);
+  std::vector<bool> keep(p.size(), true);
+  int near_split = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (std::abs(std::hypot(p.x[i].x, p.x[i].y) - c.split_radius) < 1.5) keep[i] = (near_split++ % 2 == 0);
+  p.remove_if_not(keep);
+  const auto n_bottom = static_cast<std::uint32_t>(p.size());
+  scene::InsertionParams ins;
+  ins.container_radius = c.outer_radius;
+  ins.z_min = 0.6;
+  ins.count = 300;
+  scene::insert_grains(p, ins, rng, n_bottom);
+  Simulation sim(std::move(p), scene::simulation_params(c));
+  const std::string msg = failure_of([&] {
+    sim.run(30000);
+    sim.start_drive(0.5);
+    sim.run(400000);
+  });
+  std::printf("[measured] sparse split: %s\n", msg.c_str());
+  ASSERT_FALSE(msg.empty()) << "the sparse bottom did not grind a grain within 40 tau";
+  EXPECT_NE(msg.find("grain ground at the split between rotating and resting bottom grains"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("try dt"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace dem

@@ -36,6 +36,7 @@ void expect_same_config(const CellConfig& a, const CellConfig& b) {
   EXPECT_EQ(a.outer_radius, b.outer_radius);
   EXPECT_EQ(a.fill_height, b.fill_height);
   EXPECT_EQ(a.bottom_diameter, b.bottom_diameter);
+  EXPECT_EQ(a.bottom, b.bottom);
   EXPECT_EQ(a.floor, b.floor);
   EXPECT_EQ(a.diameter, b.diameter);
   EXPECT_EQ(a.polydispersity, b.polydispersity);
@@ -555,7 +556,7 @@ TEST(CellSpecResolved, TextHoldsEveryKeyAndNoRelativeLengths) {
   const auto r = parse("[geometry]\nfill_height = \"0.4R_s\"\n");
   EXPECT_FALSE(contains(r.text, "R_s"));
   EXPECT_TRUE(contains(r.text, "fill_height = 4.0\n"));
-  EXPECT_EQ(keys_of(r.text).size(), 42u);  // every key of the table
+  EXPECT_EQ(keys_of(r.text).size(), 43u);  // every key of the table
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -635,7 +636,8 @@ TEST(CellSpecRunId, EveryResultKeyChangesTheId) {
   const auto base = parse("").run_id;
   for (const char* o : {"contact.k_n=1e5", "geometry.fill_height=5.0", "run.seed=2", "drive.omega=0.02",
                         "integration.dt=5e-5", "measurement.bin_dr=1.0", "protocol.average_time=60",
-                        "contact.normal_law=hooke", "geometry.floor=false", "integration.skin=0.3"}) {
+                        "contact.normal_law=hooke", "geometry.floor=false", "integration.skin=0.3",
+                        "geometry.bottom=random"}) {
     SCOPED_TRACE(o);
     EXPECT_NE(parse("", {o}).run_id, base);
   }

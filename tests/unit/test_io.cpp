@@ -187,6 +187,12 @@ dem::scene::CellRunResult synthetic_result() {
   o.drive_torque_tau_int = 0.375;
   o.drive_torque_plateau = 1.0;
   o.sample_interval = 0.1;
+  o.heights.phi_edges = {0.0, 0.05, 0.1};
+  o.heights.phi = {0.61, 0.3};
+  o.heights.density_edges = {-1.0, -0.9, -0.8, -0.7};
+  o.heights.density = {0.0, 0.25, 1.5};
+  o.heights.bulk_fraction = 0.61;
+  o.heights.free_surface_height = 0.0833;
   o.samples = 500;
   o.blocks = 10;
   r.packing = {1234, 321, 0.585, 3.875, 4.4375};
@@ -211,7 +217,7 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   dem::io::write_run_file(path, r, meta);
   const auto d = dem::io::read_run_file(path);
 
-  EXPECT_EQ(d.format_version, 2);
+  EXPECT_EQ(d.format_version, 3);
   EXPECT_EQ(d.code_revision, meta.code_revision);
   EXPECT_EQ(d.seed, kSeed);
   EXPECT_EQ(d.spec_text, meta.spec_text);
@@ -253,6 +259,12 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   EXPECT_EQ(d.drive_torque_err_fixed, r.omega.drive_torque_err_fixed);
   EXPECT_EQ(d.drive_torque_tau_int, r.omega.drive_torque_tau_int);
   EXPECT_EQ(d.drive_torque_plateau, r.omega.drive_torque_plateau);
+  EXPECT_EQ(d.heights.phi_edges, r.omega.heights.phi_edges);
+  EXPECT_EQ(d.heights.phi, r.omega.heights.phi);
+  EXPECT_EQ(d.heights.density_edges, r.omega.heights.density_edges);
+  EXPECT_EQ(d.heights.density, r.omega.heights.density);
+  EXPECT_EQ(d.heights.bulk_fraction, r.omega.heights.bulk_fraction);
+  EXPECT_EQ(d.heights.free_surface_height, r.omega.heights.free_surface_height);
   EXPECT_EQ(d.sample_interval, 0.1);
   EXPECT_EQ(d.samples, 500);
   EXPECT_EQ(d.blocks, 10);
@@ -267,7 +279,7 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   EXPECT_EQ(j.at("contact").at("k_n").get<double>(), 1.25e5);
   EXPECT_EQ(j.at("contact").at("mu_wall").get<double>(), 0.25);
   EXPECT_EQ(j.at("guard").at("max_speed").get<double>(), 12.5);
-  EXPECT_EQ(j.size(), 28u);  // top-level fields incl. the two nested objects
+  EXPECT_EQ(j.size(), 29u);  // top-level fields incl. the two nested objects
   EXPECT_EQ(j.at("contact").size(), 7u);
   EXPECT_EQ(j.at("guard").size(), 3u);
 }
@@ -283,7 +295,7 @@ TEST_F(IoTest, RunFileLayoutSeenThroughRawHdf5) {
   std::size_t size = 0;
   EXPECT_EQ(raw_attr_string(file.id, "/", "format", &size), "shear3d-run");
   EXPECT_EQ(size, std::string("shear3d-run").size() + 1);  // strlen + 1: the NUL is stored
-  EXPECT_EQ(raw_attr<long long>(file.id, "/", "format_version", H5T_NATIVE_LLONG), 2);
+  EXPECT_EQ(raw_attr<long long>(file.id, "/", "format_version", H5T_NATIVE_LLONG), 3);
   EXPECT_EQ(raw_attr<unsigned long long>(file.id, "/", "seed", H5T_NATIVE_ULLONG), kSeed);
   EXPECT_EQ(raw_attr<long long>(file.id, "/", "neighbor_builds", H5T_NATIVE_LLONG), 4321);
   EXPECT_EQ(raw_attr_string(file.id, "/", "effects"), r.effects);

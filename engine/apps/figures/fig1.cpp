@@ -14,11 +14,11 @@ namespace dem::app::figures {
 void build_fig1(const FigureContext& ctx) {
   const double rs = ctx.split_radius;
   plot::Table sim;
-  sim.columns = {"H_over_Rs"};
+  add_height_columns(sim);
   const std::vector<std::string> quantities = {"omega0_over_Omega", "amplitude", "R_c_over_Rs", "R_c_max_shear_over_Rs", "W_over_Rs"};
   for (const auto& q : quantities) add_pooled_columns(sim, q);
   for (const auto& run : ctx.runs) {
-    std::vector<double> row{run.H_over_Rs};
+    std::vector<double> row = height_row(run);
     for (const auto& q : quantities) push_pooled(row, pooled(run, q));
     sim.add(row);
   }
@@ -43,12 +43,12 @@ void build_fig1(const FigureContext& ctx) {
                         "set arrow 1 from 0.6, graph 0 to 0.6, graph 1 nohead dt 4 lc rgb 'black'\n"
                         "set ylabel '{/Symbol w}_0 / {/Symbol W}'\nset yrange [-0.1:1.65]\nset ytics -0.2,0.2,1.2\nset format x ''\n"
                         "set label 1 '(a)' at graph 0.02, graph 0.9\n"
-                        "plot " + pooled_plot(csv, 2, "pt 7 ps 1.2", "lc rgb '#b2182b'", "axis, r < 1 d") + ", \\\n     " +
-                        pooled_plot(csv, 6, "pt 6 ps 1.2", "lc rgb '#2166ac'", "erf amplitude") + "\n"
-                        "set format x '%g'\nset xlabel 'H / R_s'\nset ylabel 'R_c / R_s'\nset yrange [0:1.1]\nset ytics auto\n"
+                        "plot " + pooled_plot(csv, 6, "pt 7 ps 1.2", "lc rgb '#b2182b'", "axis, r < 1 d") + ", \\\n     " +
+                        pooled_plot(csv, 10, "pt 6 ps 1.2", "lc rgb '#2166ac'", "erf amplitude") + "\n"
+                        "set format x '%g'\nset xlabel 'H_m / R_s (measured free surface)'\nset ylabel 'R_c / R_s'\nset yrange [0:1.1]\nset ytics auto\n"
                         "set label 1 '(b)' at graph 0.02, graph 0.9\nset key bottom left\n"
-                        "plot " + pooled_plot(csv, 10, "pt 7 ps 1.2", "lc rgb '#b2182b'", "erf centre") + ", \\\n     " +
-                        pooled_plot(csv, 14, "pt 4 ps 1.2", "lc rgb '#1b7837'", "max. shear rate") + ", \\\n"
+                        "plot " + pooled_plot(csv, 14, "pt 7 ps 1.2", "lc rgb '#b2182b'", "erf centre") + ", \\\n     " +
+                        pooled_plot(csv, 18, "pt 4 ps 1.2", "lc rgb '#1b7837'", "max. shear rate") + ", \\\n"
                         "     '" + theory_csv.string() + "' using 1:2 with lines dt 3 lc rgb 'black' title 'Fenistein et al.', \\\n"
                         "     '' using 1:3 with lines dt 2 lc rgb '#555555' title 'Unger et al. (min. dissipation)'\n"
                         "";

@@ -17,12 +17,12 @@ namespace dem::app::figures {
 
 void build_fig5(const FigureContext& ctx) {
   plot::Table t;
-  t.columns = {"H_over_Rs"};
+  add_height_columns(t);
   const std::vector<std::string> quantities = {"sigma_over_Rs", "W_over_Rs", "a", "amplitude"};
   for (const auto& q : quantities) add_pooled_columns(t, q);
   double y_top = 0.6;  // R_s: sigma ~ 0.18 and W up to ~0.5 at the paper's size; taller when ours are
   for (const auto& run : ctx.runs) {
-    std::vector<double> row{run.H_over_Rs};
+    std::vector<double> row = height_row(run);
     for (const auto& q : quantities) push_pooled(row, pooled(run, q));
     for (const char* q : {"sigma_over_Rs", "W_over_Rs"}) {
       const Pooled p = pooled(run, q);
@@ -37,7 +37,9 @@ void build_fig5(const FigureContext& ctx) {
   for (std::size_t k = 0; k < n; ++k) {
     std::vector<double> H, a, e, e_fixed;
     for (const auto& run : ctx.runs) {
-      H.push_back(run.H_over_Rs);
+      // Its own measured free surface (the asked H if it has none).
+      const double h_m = number_at(run.ensemble.at("numbers").at("H_measured_over_Rs").at("values"), k);
+      H.push_back(std::isfinite(h_m) ? h_m : run.H_over_Rs);
       const auto& q = run.ensemble.at("numbers").at("a");
       a.push_back(number_at(q.at("values"), k));
       e.push_back(number_at(q.at("errors"), k));
@@ -77,15 +79,15 @@ void build_fig5(const FigureContext& ctx) {
   const auto csv = write_table(ctx, ctx.name, t);
   // Two panels side by side (the paper's inset as its own panel: nothing of the widths hides under it).
   std::string s = "set multiplot\nset origin 0, 0.03\nset size 0.6, 0.97\nset grid lc rgb '#dddddd'\nset xrange [0:1.2]\n"
-                  "set yrange [0:" + std::to_string(y_top) + "]\nset xlabel 'H / R_s'\nset ylabel '{/Symbol s} / R_s'\nset key top left\n"
+                  "set yrange [0:" + std::to_string(y_top) + "]\nset xlabel 'H_m / R_s (measured free surface)'\nset ylabel '{/Symbol s} / R_s'\nset key top left\n"
                   "set label 1 '(a)' at graph 0.92, graph 0.95\n"
-                  "plot " + pooled_plot(csv.string(), 2, "pt 7 ps 1.2", "lc rgb '#b2182b'", "axial {/Symbol s} (bulk)") + ", \\\n     " +
-                  pooled_plot(csv.string(), 6, "pt 1 ps 1.2", "lc rgb '#2166ac'", "radial W (surface)") + ", \\\n"
+                  "plot " + pooled_plot(csv.string(), 6, "pt 7 ps 1.2", "lc rgb '#b2182b'", "axial {/Symbol s} (bulk)") + ", \\\n     " +
+                  pooled_plot(csv.string(), 10, "pt 1 ps 1.2", "lc rgb '#2166ac'", "radial W (surface)") + ", \\\n"
                   "     0.18 with lines dt 2 lc rgb 'black' title '{/Symbol s} = 0.18 R_s'\n"
                   "set origin 0.6, 0.03\nset size 0.4, 0.97\nset xrange [0.3:1.2]\nset xtics 0.2\nset yrange [0:1.1]\n"
                   "set ylabel 'a, {/Symbol w}_0 / {/Symbol W}'\nset key at graph 0.03, graph 0.03 left bottom Left reverse font ',13' samplen 1.5\nset label 1 '(b)' at graph 0.9, graph 0.95\n"
-                  "plot " + pooled_plot(csv.string(), 10, "pt 7 ps 0.8", "lc rgb '#b2182b'", "a (axial)") + ", \\\n     " +
-                  pooled_plot(csv.string(), 14, "pt 8 ps 0.8", "lc rgb '#1b7837'", "{/Symbol w}_0 (surface)") +
+                  "plot " + pooled_plot(csv.string(), 14, "pt 7 ps 0.8", "lc rgb '#b2182b'", "a (axial)") + ", \\\n     " +
+                  pooled_plot(csv.string(), 18, "pt 8 ps 0.8", "lc rgb '#1b7837'", "{/Symbol w}_0 (surface)") +
                   (curve.empty() ? "" : ", \\\n     " + curve) + "\nunset multiplot\n";
   const std::string note = "set label 9 '" + error_bar_note(ctx, true) + "; H*: mean and standard error of the fits of the realisations' "
                            "at screen 0.99, screen 0.982 right font ',12'\n";

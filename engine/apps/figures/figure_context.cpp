@@ -90,10 +90,24 @@ void push_pooled(std::vector<double>& row, const Pooled& p) {
   row.insert(row.end(), {p.mean, p.sem, p.n, p.within});
 }
 
+void add_height_columns(plot::Table& table) {
+  table.columns = {"H_over_Rs"};
+  add_pooled_columns(table, "H_measured_over_Rs");
+  table.header.push_back("H_over_Rs: the fill height asked (mobile centres above it were cut); H_measured_over_Rs: the free "
+                         "surface H_m, where the packing fraction falls to half its bulk value, pooled over realisations "
+                         "(both from the tops of the bottom grains)");
+}
+
+std::vector<double> height_row(const FigureRun& run) {
+  std::vector<double> row{run.H_over_Rs};
+  push_pooled(row, pooled(run, "H_measured_over_Rs"));
+  return row;
+}
+
 std::string pooled_plot(const std::string& csv, int c, const std::string& point, const std::string& colour, const std::string& title) {
   const std::string mean = std::to_string(c), sem = std::to_string(c + 1), n = std::to_string(c + 2);
-  return "'" + csv + "' using 1:(column(" + n + ") >= 2 ? column(" + mean + ") : NaN):" + sem + " with yerrorbars " + point + " " +
-         colour + " title '" + title + "', \\\n     '" + csv + "' using 1:(column(" + n + ") == 1 ? column(" + mean +
+  return "'" + csv + "' using 2:(column(" + n + ") >= 2 ? column(" + mean + ") : NaN):3:" + sem + " with xyerrorbars " + point +
+         " " + colour + " title '" + title + "', \\\n     '" + csv + "' using 2:(column(" + n + ") == 1 ? column(" + mean +
          ") : NaN) with points pt 2 ps 1.2 " + colour + " notitle";
 }
 

@@ -60,9 +60,14 @@ Pooled pooled(const FigureRun& run, const std::string& quantity);
 PooledBins pooled_bins(const FigureRun& run, const std::string& which);
 // CSV columns of a pooled number: <name>, <name>_sem, <name>_n, <name>_within, and a row's four values.
 void add_pooled_columns(plot::Table& table, const std::string& name);
+// The first columns of a table against H: H_over_Rs (the fill height asked, the cut of the pack), then
+// H_measured_over_Rs pooled (columns 2-5: the free surface H_m measured in every run, analyze_command.cpp).
+void add_height_columns(plot::Table& table);
+std::vector<double> height_row(const FigureRun& run);
 void push_pooled(std::vector<double>& row, const Pooled& p);
-// gnuplot plot clauses for a pooled quantity whose mean, sem and n are the CSV columns c, c + 1, c + 2:
-// the points with n >= 2 and their standard errors as error bars, and those only one realisation has
+// gnuplot plot clauses for a pooled quantity whose mean, sem and n are the CSV columns c, c + 1, c + 2,
+// against the measured free surface H_m whose mean and sem are columns 2 and 3 (add_height_columns):
+// the points with n >= 2 with their standard errors (and H_m's) as error bars, and those only one realisation has
 // as a cross of the same colour without a bar (there is no spread to show).
 std::string pooled_plot(const std::string& csv, int c, const std::string& point, const std::string& colour, const std::string& title);
 // "error bars: standard error over n realisations" for keys and captions; `crosses`: the figure draws
