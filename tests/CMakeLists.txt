@@ -2,14 +2,17 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # shear3d_add_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its cases
-# discovered into CTest with the given label (unit | physics | io | cli).
+# discovered into CTest with the given label (unit | physics | io | cli); COST orders the long ones first.
 function(shear3d_add_test name label)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE shear3d_physics ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${T_COST} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 shear3d_add_test(test_hertz_collision physics SOURCES physics/test_hertz_collision.cpp)
@@ -35,10 +38,13 @@ shear3d_add_test(test_blocking unit SOURCES unit/test_blocking.cpp)
 shear3d_add_test(test_bottom_layer unit SOURCES unit/test_bottom_layer.cpp)
 shear3d_add_test(test_rotating_bottom physics SOURCES physics/test_rotating_bottom.cpp)
 shear3d_add_test(test_stability physics SOURCES physics/test_stability.cpp)
-shear3d_add_test(test_random_bottom physics SOURCES physics/test_random_bottom.cpp)
+# Its no-swallow case drives 300 tau at R_s = 10 d (~10 min): started first, so ctest -j overlaps the rest.
+shear3d_add_test(test_random_bottom physics COST 5000 SOURCES physics/test_random_bottom.cpp)
 shear3d_add_test(test_cell_spec unit SOURCES unit/test_cell_spec.cpp LIBS shear3d_spec)
 shear3d_add_test(test_initial_spec unit SOURCES unit/test_initial_spec.cpp LIBS shear3d_spec)
 shear3d_add_test(test_packing unit SOURCES unit/test_packing.cpp)
+shear3d_add_test(test_height_profile unit SOURCES unit/test_height_profile.cpp)
+shear3d_add_test(test_lammps_chunks io SOURCES unit/test_lammps_chunks.cpp LIBS shear3d_io)
 shear3d_add_test(test_bisection unit SOURCES unit/test_bisection.cpp LIBS shear3d_parallel)
 
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shear3d>

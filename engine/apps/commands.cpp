@@ -271,7 +271,8 @@ int check_command(const SpecArgs& a) {
   fmt::print("run id: {}\n", spec.run_id);
   if (spec.initial.source == scene::InitialSource::pack) fmt::print("pack id: {}\n", spec.pack_id);
   fmt::print("effects: {}{}\n", forces->describe(), c.omega != 0.0 ? ", rotating bottom" : "");
-  fmt::print("bottom: {:.0f} frozen grains\n", e.frozen);
+  if (c.bottom == "rings") fmt::print("bottom: rings, {:.0f} frozen grains\n", e.frozen);
+  else fmt::print("bottom: {}, about {:.0f} frozen grains (laid with the pack; `shear3d bottom` measures it)\n", c.bottom, e.frozen);
   fmt::print("mobile grains: about {:.0f} (fill height {:.2f} d = {:.3f} R_s at packing fraction 0.58)\n", e.mobile,
              c.fill_height, c.fill_height / c.split_radius);
   fmt::print("steps: settle <= {}, transient {}, average {} (dt = {} tau)\n", e.settle_steps_max, e.transient_steps,

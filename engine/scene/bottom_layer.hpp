@@ -1,8 +1,9 @@
 // The rough bottom of the split-bottom cell: one layer of frozen grains, laid as concentric rings.
 //
-// Why rings and not the lowest layer of a random packing: grains that sink into the holes of a random
-// layer near r = R_s get ground between rotating and resting bottom grains and shot out of the cell
-// (seen in LAMMPS at R_s = 10 d). Rings are spaced radially by s_r ~ sqrt(3)/2 d_b and, within a ring,
+// geometry.bottom = "rings". Why rings and not simply the lowest layer of a random packing: grains that
+// sink into the holes of a random layer near r = R_s get ground between rotating and resting bottom
+// grains and shot out of the cell (seen in LAMMPS at R_s = 10 d); random_bottom.hpp is the random layer
+// with those holes closed. Rings are spaced radially by s_r ~ sqrt(3)/2 d_b and, within a ring,
 // by at least d_b, so the widest hole (tested: every point of the layer lies within 0.7 d_b of a bottom
 // centre, whatever the rings' relative rotation) keeps any grain of diameter >= 0.4 d_b out of the layer, including at the split,
 // which is placed midway between two rings. Each ring has a random phase, so the layer is rough.

@@ -67,7 +67,7 @@ void build_fig5(const FigureContext& ctx) {
     fit["lambda_over_Rs"] = lambda.mean;
     fit["lambda_err"] = finite_or_null(std::isfinite(lambda.sem) ? lambda.sem : lambda.within);
     char buf[200];
-    std::snprintf(buf, sizeof buf, "(x > %g ? exp(-(x - %g)/%g) : 1/0) with lines lc rgb 'black' title 'fit: H* = %.2f +- %.2f R_s, n = %zu'",
+    std::snprintf(buf, sizeof buf, "(x > %g ? exp(-(x - %g)/%g) : 1/0) with lines lc rgb 'black' title 'fit: H* = %.3f +- %.3f R_s, n = %zu'",
                   H_star.mean, H_star.mean, lambda.mean, H_star.mean, spread ? H_star.sem : H_star.within, H_star.n);
     curve = buf;
   }
