@@ -11,7 +11,11 @@ std::size_t add_cell_bottom(ParticleStore& p, const CellConfig& c, Rng& rng, Ran
   if (c.bottom == "rings")
     return add_ring_bottom(p, {c.split_radius, c.outer_radius, c.bottom_diameter, z_center}, rng, 0);
   if (c.bottom == "random") {
-    RandomBottomParams b{c.split_radius, c.outer_radius, c.bottom_diameter, z_center};
+    RandomBottomParams b;
+    b.split_radius = c.split_radius;
+    b.outer_radius = c.outer_radius;
+    b.diameter = c.bottom_diameter;
+    b.z_center = z_center;
     b.contact = c.contact;
     b.dt = c.dt;
     b.settle_ke_threshold = c.settle_ke_threshold;

@@ -24,8 +24,8 @@
 namespace dem::scene {
 
 struct RandomBottomParams {
-  double split_radius;               // R_s: grains with r < R_s rotate, the others rest
-  double outer_radius;               // R_out: the cylinder wall the source pack settles in
+  double split_radius = 10.0;        // R_s: grains with r < R_s rotate, the others rest
+  double outer_radius = 13.018;      // R_out: the cylinder wall the source pack settles in
   double diameter = 1.0;             // d_b
   double z_center = -0.5;            // where the layer's centres go (tops at z_center + d_b / 2)
   double max_clearance = 0.75;       // times d_b

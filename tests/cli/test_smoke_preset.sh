@@ -2,7 +2,7 @@
 # The smoke preset end to end, as CI runs it: plan, then every run and figure manifest of
 # experiments/presets/smoke.toml through the generated makefile; every run must finish and every figure
 # gather its runs with their analysis, every height be pooled over its realisations, every claim carry
-# an ensemble value, standard error and n >= 3, every figure CSV carry mean, standard error, n and
+# an ensemble value, standard error and n >= 3 (or say it had nothing to judge), every figure CSV carry mean, standard error, n and
 # within-run error columns, the report be written, and the figures match the committed reference
 # (figures/reference/smoke). Usage: test_smoke_preset.sh path/to/shear3d path/to/experiments
 set -euo pipefail
@@ -24,9 +24,16 @@ python3 - "$tmp/smoke" <<'PY' || { echo "the claims or the CSVs lack ensemble nu
 import glob, json, os, sys
 R = sys.argv[1]
 s = json.load(open(f"{R}/summary.json"))
+# A claim about the heights below (or above) the study's own H* has nothing to judge when no height lies
+# there (the smoke cell's H* scatters from 0.08 to 0.53 R_s between study seeds): it must say so ("no run",
+# "no fit") and not hold. Every other claim carries an ensemble value, standard error and n >= 3.
+judged = 0
 for c in s["claims"]:
     ok = isinstance(c.get("value"), (int, float)) and isinstance(c.get("standard_error"), (int, float)) and c.get("n", 0) >= 3
-    assert ok, f"claim without an ensemble value, standard error and n >= 3: {c}"
+    unjudgeable = c.get("value") is None and c.get("ours") in ("no run", "no fit") and not c.get("holds")
+    assert ok or unjudgeable, f"claim without an ensemble value, standard error and n >= 3: {c}"
+    judged += ok
+assert judged >= 4, f"only {judged} of {len(s['claims'])} claims judged"
 for csv in sorted(glob.glob(f"{R}/fig*.csv")):
     if csv.endswith("_theory.csv"):
         continue  # theory curves: no realisations
