@@ -1,5 +1,8 @@
 #include "apps/start_state.hpp"
 
+#include <chrono>
+#include <ctime>
+
 #include <fmt/core.h>
 
 #include <cmath>
@@ -74,7 +77,11 @@ void make_pack(const spec::ResolvedSpec& spec, const std::filesystem::path& path
   const scene::CellConfig c = pack_config(spec);
   scene::CellCheckpoint k;
   k.stage = "pack";
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   Simulation sim = scene::build_cell(c, &k.settle, progress, domain);
+  k.settle.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  k.settle.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   k.packing = scene::packing_stats(sim.collect(), c.outer_radius, 0.0);
   k.sim = sim.capture();
   if (!domain || domain->rank() == 0) {

@@ -16,7 +16,7 @@ struct ContactLaw {
   using normal_type = Normal;
   using damping_type = Damping;
   using tangential_type = Tangential;
-  static constexpr bool has_history = Tangential::active;
+  static constexpr bool has_history = Tangential::stores_history;
 
   Normal normal;
   Damping damping;

@@ -14,8 +14,10 @@ struct ContactParams {
   double gamma_t = 0.0;              // tangential damping, sqrt(g / d)
   double mu = 0.5;                   // grain-grain friction coefficient
   double mu_wall = 0.5;              // grain-wall friction coefficient
+  std::string tangential = "spring"; // "spring" (Silbert et al.: elastic history) or "viscous" (no history)
 
-  bool friction() const { return (mu > 0.0 || mu_wall > 0.0) && k_t > 0.0; }
+  bool viscous() const { return tangential == "viscous"; }
+  bool friction() const { return (mu > 0.0 || mu_wall > 0.0) && (viscous() ? gamma_t > 0.0 : k_t > 0.0); }
 };
 
 }  // namespace dem::contact

@@ -11,6 +11,11 @@
 //      displacement that the capped force implies (the grains slip).
 // Damped = false removes the gamma_t term at compile time (the paper uses gamma_t = 0).
 //
+// ViscousFriction: the simplification without tangential history (Haff & Werner, Powder Technol. 48,
+// 239 (1986); LAMMPS pair gran/hooke and gran/hertz without history): a dashpot on the tangential
+// velocity, F_t = -f(delta/d) gamma_t m_eff v_t, truncated to |F_t| <= mu |F_n|. No spring, so no
+// static friction: a contact at rest carries no tangential force. Cheaper (no per-contact state).
+//
 // NoTangential: frictionless contacts; no history is stored and no torque is computed.
 #pragma once
 
@@ -25,6 +30,7 @@ template <bool Damped>
 struct CoulombSpring {
   static constexpr const char* name = Damped ? "coulomb-damped" : "coulomb";
   static constexpr bool active = true;
+  static constexpr bool stores_history = true;
   double k_t;
   double gamma_t;  // ignored unless Damped
   double mu;
@@ -57,9 +63,29 @@ struct CoulombSpring {
   }
 };
 
+struct ViscousFriction {
+  static constexpr const char* name = "viscous";
+  static constexpr bool active = true;
+  static constexpr bool stores_history = false;
+  double k_t;  // unused: the same parameters as CoulombSpring
+  double gamma_t;
+  double mu;
+
+  template <class T>
+  [[gnu::always_inline]] Vec3T<T> evaluate(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& /*shear*/,
+                                           double /*dt*/) const {
+    Vec3T<T> ft = (-scale * (gamma_t * k.m_eff)) * k.v_t;
+    const T ft2 = norm2(ft);
+    const T cap = mu * abs_of(fn);
+    ft *= select(ft2 > cap * cap, cap / sqrt_of(ft2), constant<T>(1.0));
+    return ft;
+  }
+};
+
 struct NoTangential {
   static constexpr const char* name = "none";
   static constexpr bool active = false;
+  static constexpr bool stores_history = false;
 };
 
 }  // namespace dem::contact

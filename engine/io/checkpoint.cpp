@@ -1,5 +1,6 @@
 #include "io/checkpoint.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "core/revision.hpp"
@@ -230,6 +231,8 @@ void write_cell_checkpoint(const std::filesystem::path& path, const scene::CellC
     write_packing_attributes(f, "/protocol", k.packing);
     f.set_attribute("/protocol", "settle_time", k.settle.time);
     f.set_attribute("/protocol", "settle_ke_per_grain", k.settle.ke_per_grain);
+    if (std::isfinite(k.settle.wall_s)) f.set_attribute("/protocol", "settle_wall_s", k.settle.wall_s);
+    if (std::isfinite(k.settle.cpu_s)) f.set_attribute("/protocol", "settle_cpu_s", k.settle.cpu_s);
     f.create_group("/field");
     f.set_attribute("/field", "samples", static_cast<std::int64_t>(k.field.samples));
     f.set_attribute("/field", "accumulators", kFieldAccumulators);
@@ -259,6 +262,8 @@ scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, st
   k.packing = read_packing_attributes(f, "/protocol");
   k.settle.time = f.read_attribute_double("/protocol", "settle_time");
   k.settle.ke_per_grain = f.read_attribute_double("/protocol", "settle_ke_per_grain");
+  if (f.has_attribute("/protocol", "settle_wall_s")) k.settle.wall_s = f.read_attribute_double("/protocol", "settle_wall_s");
+  if (f.has_attribute("/protocol", "settle_cpu_s")) k.settle.cpu_s = f.read_attribute_double("/protocol", "settle_cpu_s");
   k.field.samples = f.read_attribute_int64("/field", "samples");
   const std::int64_t accumulators =
       f.has_attribute("/field", "accumulators") ? f.read_attribute_int64("/field", "accumulators") : 1;

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <stdexcept>
 #include <type_traits>
 
@@ -37,6 +38,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("contact", "gamma_t", c.contact.gamma_t);
   f("contact", "mu", c.contact.mu);
   f("contact", "mu_wall", c.contact.mu_wall);
+  f("contact", "tangential", c.contact.tangential);
   f("", "omega", c.omega);
   f("", "gravity", c.gravity);
   f("", "dt", c.dt);
@@ -61,7 +63,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "seed", c.seed);
 }
 // A new CellConfig field changes its size: add it to visit_config, then update this number.
-static_assert(sizeof(CellConfig) == 352, "CellConfig changed: record the new field in visit_config");
+static_assert(sizeof(CellConfig) == 384, "CellConfig changed: record the new field in visit_config");
 
 std::string config_json(const CellConfig& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -143,6 +145,7 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   f.set_attribute("/", "started_utc", meta.started_utc);
   f.set_attribute("/", "finished_utc", meta.finished_utc);
   f.set_attribute("/", "wall_s", r.wall_s);
+  f.set_attribute("/", "cpu_s", r.cpu_s);
   f.set_attribute("/", "particle_steps_per_s", r.particle_steps_per_s);
   f.set_attribute("/", "effects", r.effects);
   f.set_attribute("/", "command_line", meta.command_line);
@@ -205,6 +208,8 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   f.create_group("/settle");
   f.set_attribute("/settle", "time", r.settle.time);
   f.set_attribute("/settle", "ke_per_grain", r.settle.ke_per_grain);
+  if (std::isfinite(r.settle.wall_s)) f.set_attribute("/settle", "wall_s", r.settle.wall_s);
+  if (std::isfinite(r.settle.cpu_s)) f.set_attribute("/settle", "cpu_s", r.settle.cpu_s);
 
   f.create_group("/drive");
   f.set_attribute("/drive", "torque", o.drive_torque);
@@ -276,6 +281,11 @@ RunFileData read_run_file(const std::filesystem::path& path) {
   d.run_id = f.read_attribute_string("/", "run_id");
   d.initial = f.has_attribute("/", "initial") ? f.read_attribute_string("/", "initial") : "";
   d.wall_s = f.read_attribute_double("/", "wall_s");
+  d.cpu_s = f.has_attribute("/", "cpu_s") ? f.read_attribute_double("/", "cpu_s") : NAN;
+  d.particle_steps_per_s = f.read_attribute_double("/", "particle_steps_per_s");
+  d.resumed_from_step = f.read_attribute_int64("/", "resumed_from_step");
+  if (f.has_attribute("/settle", "wall_s")) d.settle_wall_s = f.read_attribute_double("/settle", "wall_s");
+  if (f.has_attribute("/settle", "cpu_s")) d.settle_cpu_s = f.read_attribute_double("/settle", "cpu_s");
   d.config_json = f.read_string("/parameters/config");
   d.spec_text = f.read_string("/parameters/spec");
 

@@ -13,6 +13,7 @@
 // and tau_int a lower bound) or the bin is empty. Files of older formats are refused (re-run them).
 //   /                  attrs  format = "shear3d-run", format_version = 3, code_revision, seed (uint64),
 //                             started_utc, finished_utc (ISO 8601 strings), wall_s (s, whole run),
+//                             cpu_s (s, CPU time of the writing process over the run; absent before 2026-12),
 //                             particle_steps_per_s (driven stages), effects (active physics),
 //                             command_line, neighbor_builds, resumed_from_step (-1: not resumed),
 //                             run_id (hash of the resolved physics), initial (where the grains came
@@ -51,7 +52,8 @@
 //                      density [m] (grain centres per d^3 at r < R_out - 1 d): measure/height_profile.hpp
 //   /packing           attrs mobile, frozen, bulk_fraction (1), surface_height (H_s = grain volume /
 //                            (bulk fraction x cell area), d; rough in packs a few grains deep), top_centre (d)
-//   /settle            attrs time (tau), ke_per_grain (m g d)
+//   /settle            attrs time (tau), ke_per_grain (m g d); wall_s, cpu_s (s) of building and settling
+//                            the pack the run was cut from, where the pack recorded them
 //   /drive             attrs torque, torque_err, torque_err_fixed (m g d, on the rotating disk),
 //                            torque_tau_int (tau), torque_plateau (1/0)
 //   /measurement       attrs samples, blocks (the fixed ones), sample_interval (tau, as stepped)
@@ -60,6 +62,7 @@
 // Every dataset carries a `unit` attribute.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -108,6 +111,10 @@ struct RunFileData {
   double sample_interval = 0.0;  // tau
   std::string run_id, initial;
   double wall_s = 0.0;
+  double cpu_s = 0.0;               // NaN in files written before it was recorded
+  double particle_steps_per_s = 0.0;  // driven stages
+  std::int64_t resumed_from_step = -1;
+  double settle_wall_s = NAN, settle_cpu_s = NAN;  // /settle: the pack's (or settling's) cost, if recorded
 };
 
 // Throws std::runtime_error if the file is not a shear3d run file of this version (a format 1 file: "written

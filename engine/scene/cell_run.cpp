@@ -1,6 +1,7 @@
 #include "scene/cell_run.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -157,6 +158,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
   CellRunResult out;
   out.config = c;
   const auto t_all = Clock::now();
+  const std::clock_t cpu_all = std::clock();
   const long sample_every = std::max(1L, c.steps(c.sample_interval));
   const long samples_per_block =
       std::max(1L, static_cast<long>(std::llround(c.average_time / c.sample_interval / c.blocks)));
@@ -224,6 +226,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
   out.neighbor_builds = sim->neighbor_builds();
   out.final_state = sim->capture();
   out.wall_s = seconds_since(t_all);
+  out.cpu_s = static_cast<double>(std::clock() - cpu_all) / CLOCKS_PER_SEC;
   const double driven_wall = out.stages[1].wall_s + out.stages[2].wall_s;
   const long driven_steps = out.stages[1].steps + out.stages[2].steps;
   out.particle_steps_per_s = driven_wall > 0 ? static_cast<double>(driven_steps) * sim->total_grains() / driven_wall : 0.0;

@@ -28,6 +28,7 @@ struct CellRunResult {
   std::string effects;               // the active physics, as the force field describes it
   long neighbor_builds = 0;
   double wall_s = 0.0;               // whole run
+  double cpu_s = 0.0;                // CPU time of this process over the whole run (std::clock)
   double particle_steps_per_s = 0.0; // of the driven stages (transient + average) run by this process
   long resumed_from_step = -1;       // >= 0: this process resumed a checkpoint taken at that step
   SimulationState final_state;       // the grains at the end (a later run may start from them)

@@ -1,6 +1,8 @@
 // Preparing a pack: settle under gravity, trim to a fill height, and report what was obtained.
 #pragma once
 
+#include <limits>
+
 #include "particles/particle_store.hpp"
 #include "sim/simulation.hpp"
 
@@ -16,6 +18,10 @@ struct SettleParams {
 struct SettleReport {
   double time = 0.0;             // tau spent settling
   double ke_per_grain = 0.0;     // at the end
+  // Cost of building and settling, where it was measured (the pack command; NaN otherwise): a run cut
+  // from a pack carries its pack's cost, so a study can charge it.
+  double wall_s = std::numeric_limits<double>::quiet_NaN();
+  double cpu_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Runs `sim` (drive off) until the kinetic energy per mobile grain falls below the threshold.

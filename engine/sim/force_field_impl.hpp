@@ -24,7 +24,8 @@ class ForceFieldImpl final : public ForceField {
     if (norm2(gravity_) > 0.0) s += "gravity, ";
     s += std::string(Law::normal_type::name) + " normal";
     if constexpr (Law::damping_type::active) s += ", viscous normal damping";
-    if constexpr (Law::tangential_type::active) s += std::string(", tangential history (") + Law::tangential_type::name + ")";
+    if constexpr (Law::has_history) s += std::string(", tangential history (") + Law::tangential_type::name + ")";
+    else if constexpr (Law::tangential_type::active) s += std::string(", tangential friction without history (") + Law::tangential_type::name + ")";
     if (walls_.cylinder) s += ", cylinder wall";
     if (walls_.floor) s += ", floor";
     return s;

@@ -33,7 +33,7 @@ struct Row {
 };
 
 template <class Normal>
-constexpr std::array<Row, 6> rows_for() {
+constexpr std::array<Row, 8> rows_for() {
   return {{
       {Normal::name, false, NoTangential::name, &make<Normal, NoNormalDamping, NoTangential>},
       {Normal::name, true, NoTangential::name, &make<Normal, ViscousNormalDamping, NoTangential>},
@@ -41,6 +41,8 @@ constexpr std::array<Row, 6> rows_for() {
       {Normal::name, true, CoulombSpring<false>::name, &make<Normal, ViscousNormalDamping, CoulombSpring<false>>},
       {Normal::name, false, CoulombSpring<true>::name, &make<Normal, NoNormalDamping, CoulombSpring<true>>},
       {Normal::name, true, CoulombSpring<true>::name, &make<Normal, ViscousNormalDamping, CoulombSpring<true>>},
+      {Normal::name, false, ViscousFriction::name, &make<Normal, NoNormalDamping, ViscousFriction>},
+      {Normal::name, true, ViscousFriction::name, &make<Normal, ViscousNormalDamping, ViscousFriction>},
   }};
 }
 
@@ -52,6 +54,7 @@ const auto kHookeRows = rows_for<HookeNormal>();
 std::unique_ptr<ForceField> make_force_field(const ContactParams& c, const walls::WallSet& w, const Vec3& g) {
   const bool damped = c.gamma_n > 0.0;
   const char* tangential = !c.friction()          ? NoTangential::name
+                           : c.viscous()          ? ViscousFriction::name
                            : c.gamma_t > 0.0      ? CoulombSpring<true>::name
                                                   : CoulombSpring<false>::name;
   for (const auto* rows : {&kHertzRows, &kHookeRows})

@@ -41,6 +41,7 @@ struct Values {
   std::string initial_source = "settle";
   std::vector<double> sweep_heights = {};
   int realisations = 1;
+  bool check_dt = true;  // integration.check_dt: refuse a dt too large for the contact time
 };
 
 enum class Kind { real, length, integer, boolean, text, seed, path, type_map, length_list };
@@ -70,6 +71,9 @@ struct KeyDef {
   Affects affects = {};
   std::function<std::vector<double>&(Values&)> list = {};           // length_list
   std::function<std::map<int, std::string>&(Values&)> types = {};  // type_map
+  // A key added after runs were recorded: at its default it stays out of the ids, so that the runs and
+  // packs of the same physics recorded before it existed keep their ids (the default is the old physics).
+  const char* id_default = nullptr;
 };
 
 KeyDef real(const char* s, const char* n, const char* unit, const char* help, std::function<double&(Values&)> f,
@@ -126,12 +130,25 @@ const std::vector<KeyDef>& keys() {
       [](Values& v) -> double& { return v.cell.contact.mu; }, 0.0, 10.0, false);
     R("contact", "mu_wall", "-", "grain-wall friction coefficient",
       [](Values& v) -> double& { return v.cell.contact.mu_wall; }, 0.0, 10.0, false);
+    {
+      KeyDef k{"contact", "tangential", Kind::text, "-",
+               "the tangential law: \"spring\" (Silbert et al. 2001: an elastic spring k_t with history, Coulomb-capped) "
+               "or \"viscous\" (no history: F_t = -gamma_t m_eff v_t, capped; needs contact.gamma_t > 0)",
+               {}, {}, {}, [](Values& v) -> std::string& { return v.cell.contact.tangential; }};
+      k.choices = {"spring", "viscous"};
+      k.id_default = "\"spring\"";
+      t.push_back(k);
+    }
     R("drive", "omega", "sqrt(g/d)", "angular velocity of the inner disk (paper: 0.014)",
       [](Values& v) -> double& { return v.cell.omega; }, -kInf, kInf, false);
     R("drive", "gravity", "g", "gravitational acceleration along -z",
       [](Values& v) -> double& { return v.cell.gravity; }, 0.0, kInf, false);
     R("integration", "dt", "tau", "time step (paper: 1e-4)", [](Values& v) -> double& { return v.cell.dt; }, 0.0, kInf,
       true);
+    t.push_back({"integration", "check_dt", Kind::boolean, "-",
+                 "refuse a dt above the contact time / 15 (false: let the stability guard judge the run; the accuracy "
+                 "study's dt edge)", {}, {}, [](Values& v) -> bool& { return v.check_dt; }, {}});
+    t.back().affects = kNeither;  // a dt the check passes runs alike either way
     R("integration", "skin", "d", "Verlet-list skin", [](Values& v) -> double& { return v.cell.skin; }, 0.0, 5.0, true);
     t.push_back({"integration", "sort_every_rebuilds", Kind::integer, "-",
                  "reorder grains by cell every N list builds (0: never)", {},
@@ -419,13 +436,16 @@ void check_consistency(const Values& v, const Applied& applied, const std::strin
   // (settling grains reach that) with at least ~15 steps.
   const double d_min = c.diameter * (1.0 - c.polydispersity);
   const double tc = StabilityGuard::contact_time(c.contact, 3.0, 0.5 * d_min * d_min * d_min, d_min);
-  if (c.dt > tc / 15.0) {
+  if (v.check_dt && c.dt > tc / 15.0) {
     std::ostringstream os;
     os << "integration.dt = " << c.dt << " tau is too large for k_n = " << c.contact.k_n << ": a contact at 3 d/tau lasts "
        << tc << " tau and needs >= 15 steps, so dt <= " << tc / 15.0;
     bad({"integration.dt", "contact.k_n", "contact.normal_law", "grains.diameter", "grains.polydispersity"}, os.str());
   }
-  if (c.contact.k_t == 0.0 && (c.contact.mu > 0.0 || c.contact.mu_wall > 0.0))
+  if (c.contact.viscous() && c.contact.gamma_t == 0.0 && (c.contact.mu > 0.0 || c.contact.mu_wall > 0.0))
+    bad({"contact.tangential", "contact.gamma_t"},
+        "contact.tangential = \"viscous\" has no spring: its friction is gamma_t m_eff v_t, so it needs contact.gamma_t > 0");
+  if (!c.contact.viscous() && c.contact.k_t == 0.0 && (c.contact.mu > 0.0 || c.contact.mu_wall > 0.0))
     bad({"contact.k_t", "contact.mu", "contact.mu_wall"},
         "contact.k_t = 0 cannot carry friction: set contact.mu = contact.mu_wall = 0 for frictionless grains, or k_t > 0");
   if (c.sample_interval < c.dt)
@@ -503,6 +523,7 @@ std::string resolved_text(const Values& v, bool (*want)(const KeyDef&) = nullptr
   std::string section;
   for (const auto& k : keys()) {
     if (want && !want(k)) continue;
+    if (want && k.id_default && format_value(k, v) == k.id_default) continue;
     if (section != k.section) {
       os << (section.empty() ? "" : "\n") << "[" << k.section << "]\n";
       section = k.section;

@@ -18,7 +18,7 @@ struct Trace {
   std::vector<double> t, vx, wy;
 };
 
-Trace slide(double v0, double mu, double dt) {
+Trace slide(double v0, double mu, double dt, const char* tangential = "spring", double gamma_t = 0.0) {
   ParticleStore p;
   // Start at the static Hertz overlap, m g = k_n delta^{3/2} / sqrt(d): the normal mode (~74 rad/tau) is
   // only weakly damped (decay ~0.5 / tau), so a drop from zero overlap would still ring at launch.
@@ -27,6 +27,8 @@ Trace slide(double v0, double mu, double dt) {
   SimulationParams sp;
   sp.dt = dt;
   sp.contact.mu = sp.contact.mu_wall = mu;
+  sp.contact.tangential = tangential;
+  sp.contact.gamma_t = gamma_t;
   sp.walls.floor = walls::PlaneWall{0.0};
   Simulation sim(std::move(p), sp);
   sim.run(static_cast<long>(1.0 / dt));  // come to rest on the floor (gamma_n damps the bounce)
@@ -110,6 +112,23 @@ TEST(SlidingFriction, OnAHugeFrozenGrainDeceleratesAtMuGThenRolls) {
   EXPECT_CLOSE_REL(-a, mu, 0.01);
   EXPECT_CLOSE_REL(v_roll, 5.0 / 7.0 * v0, 0.01);
   EXPECT_GT(tr.wy.back(), 0.0);  // rolls forward: omega_y > 0 for motion along +x
+}
+
+// Without tangential history (contact.tangential = "viscous") the same closed form holds: while the
+// dashpot force exceeds the cap the grain slides at mu g, and whatever the tangential law, angular
+// momentum about the contact point is conserved, so it ends rolling at 5/7 v0. gamma_t = 2e4 puts the
+// dashpot force (sqrt(delta/d) gamma_t m v_t ~ 340 v_t) over the cap mu m g for all v_t > 1.5e-3 d/tau:
+// the sliding phase is the spring's to 1%; the slip then dies within ~1e-3 tau.
+TEST(SlidingFriction, WithoutHistoryAlsoDeceleratesAtMuGThenRollsAtFiveSevenths) {
+  const double v0 = 1.0, mu = 0.5;
+  const Trace tr = slide(v0, mu, 1e-4, "viscous", 2e4);
+  const double t_stick = 2.0 / 7.0 * v0 / mu;
+  const double a = slope(tr, 0.05, t_stick - 0.1);
+  test::report("viscous: sliding deceleration / (mu g)", -a / mu, 1.0);
+  EXPECT_CLOSE_REL(-a, mu, 0.01);
+  const double v_roll = mean_v(tr, t_stick + 0.3, 2.5);
+  test::report("viscous: rolling speed / v0", v_roll / v0, 5.0 / 7.0);
+  EXPECT_CLOSE_REL(v_roll, 5.0 / 7.0 * v0, 0.01);
 }
 
 TEST(SlidingFriction, FrictionlessFloorNeverSlowsTheGrain) {

@@ -47,6 +47,7 @@ void expect_same_config(const CellConfig& a, const CellConfig& b) {
   EXPECT_EQ(a.contact.gamma_t, b.contact.gamma_t);
   EXPECT_EQ(a.contact.mu, b.contact.mu);
   EXPECT_EQ(a.contact.mu_wall, b.contact.mu_wall);
+  EXPECT_EQ(a.contact.tangential, b.contact.tangential);
   EXPECT_EQ(a.omega, b.omega);
   EXPECT_EQ(a.gravity, b.gravity);
   EXPECT_EQ(a.dt, b.dt);
@@ -556,7 +557,7 @@ TEST(CellSpecResolved, TextHoldsEveryKeyAndNoRelativeLengths) {
   const auto r = parse("[geometry]\nfill_height = \"0.4R_s\"\n");
   EXPECT_FALSE(contains(r.text, "R_s"));
   EXPECT_TRUE(contains(r.text, "fill_height = 4.0\n"));
-  EXPECT_EQ(keys_of(r.text).size(), 43u);  // every key of the table
+  EXPECT_EQ(keys_of(r.text).size(), 45u);  // every key of the table
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -641,6 +642,27 @@ TEST(CellSpecRunId, EveryResultKeyChangesTheId) {
     SCOPED_TRACE(o);
     EXPECT_NE(parse("", {o}).run_id, base);
   }
+  // contact.tangential at its default stays out of the ids (runs recorded before the key keep theirs);
+  // the other law changes both ids.
+  const auto viscous = parse("", {"contact.tangential=viscous", "contact.gamma_t=25"});
+  const auto spring = parse("", {"contact.gamma_t=25"});
+  EXPECT_NE(viscous.run_id, spring.run_id);
+  EXPECT_NE(viscous.pack_id, spring.pack_id);
+  EXPECT_EQ(parse("", {"contact.tangential=spring"}).run_id, base);
+}
+
+TEST(CellSpec, TheViscousTangentialLawNeedsDampingAndCheckDtOnlyLiftsTheContactTimeCheck) {
+  const std::string viscous = test::error_of("[contact]\ntangential = \"viscous\"\n");
+  EXPECT_TRUE(test::starts_with(viscous, "cell.toml:2:14: "));
+  EXPECT_TRUE(test::contains(viscous, "needs contact.gamma_t > 0"));
+  const std::string big = "[integration]\ndt = 2e-3\n";
+  const std::string refused = test::error_of(big);
+  EXPECT_TRUE(test::starts_with(refused, "cell.toml:2:6: "));
+  EXPECT_TRUE(test::contains(refused, "too large"));
+  const auto lifted = parse(big + "check_dt = false\n");
+  EXPECT_EQ(lifted.config.dt, 2e-3);
+  // At a dt the check passes, lifting it changes nothing, not even the id.
+  EXPECT_EQ(parse("", {"integration.check_dt=false"}).run_id, parse("").run_id);
 }
 
 TEST(CellSpecPresets, PresetsMergeOverTheBaseAndOverridesWinLast) {

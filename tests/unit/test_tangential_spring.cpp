@@ -59,6 +59,34 @@ TEST(TangentialSpring, CoulombCapHoldsAndHistoryIsElasticPart) {
   EXPECT_CLOSE_REL(-std::sqrt(overlap) * law.tangential.k_t * shear.x, f.tangential.x, 1e-12);
 }
 
+// The law without history (contact.tangential = "viscous"): F_t = -sqrt(delta/d) gamma_t m_eff v_t below
+// the Coulomb cap, mu |F_n| along -v_t above it; the same at every call (nothing accumulates) and the
+// history argument is left alone.
+TEST(ViscousFriction, IsADashpotOnTheSlipVelocityCappedAtCoulomb) {
+  using Viscous = contact::ContactLaw<contact::HertzNormal, contact::ViscousNormalDamping, contact::ViscousFriction>;
+  static_assert(!Viscous::has_history, "no per-contact state");
+  const contact::ContactParams c;
+  const double gamma_t = 25.0, overlap = 1e-3;
+  const Viscous law{{c.k_n}, {c.gamma_n}, {c.k_t, gamma_t, c.mu}};
+  const double scale = std::sqrt(overlap), fn = scale * c.k_n * overlap;
+  Vec3 shear{7, 8, 9};
+  const Vec3 slow{1e-3, -2e-3, 0};
+  contact::ContactForce<double> f{};
+  for (int k = 0; k < 3; ++k) f = law.evaluate(resting_contact(overlap, slow), shear, 1e-4);
+  const Vec3 expected = -scale * gamma_t * 0.5 * slow;  // m_eff = 0.5
+  ASSERT_LT(norm(expected), 0.5 * c.mu * fn);
+  EXPECT_CLOSE_REL(f.tangential.x, expected.x, 1e-12);
+  EXPECT_CLOSE_REL(f.tangential.y, expected.y, 1e-12);
+  EXPECT_EQ(shear.x, 7.0);
+  const Vec3 fast{10.0, 0, 0};
+  f = law.evaluate(resting_contact(overlap, fast), shear, 1e-4);
+  EXPECT_CLOSE_REL(norm(f.tangential), c.mu * fn, 1e-12);
+  EXPECT_LT(f.tangential.x, 0.0);
+  // At rest it carries nothing: no static friction without a spring.
+  f = law.evaluate(resting_contact(overlap, {}), shear, 1e-4);
+  EXPECT_EQ(norm(f.tangential), 0.0);
+}
+
 TEST(TangentialSpring, HistoryFollowsTheTurningContactPlaneAndKeepsItsLength) {
   // Rotate the normal by 30 degrees about y with no new tangential motion: the displacement is
   // brought back into the new tangent plane with its length unchanged (Luding 2008).
