@@ -80,13 +80,14 @@ target_include_directories(shear3d_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(shear3d_plot PRIVATE -Wall -Wextra -Wpedantic)
 
 add_library(shear3d_analysis STATIC analysis/least_squares.cpp analysis/profile_fits.cpp analysis/shear_band_theory.cpp
-                                     analysis/ensemble.cpp analysis/onset_fit.cpp)
+                                     analysis/ensemble.cpp analysis/onset_fit.cpp analysis/line_fit.cpp analysis/pareto.cpp)
 target_include_directories(shear3d_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shear3d_analysis PRIVATE Eigen3::Eigen)
 target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)
 
 # Spec parsing: the only library that includes the TOML parser.
-add_library(shear3d_spec STATIC spec/toml_support.cpp spec/cell_spec.cpp spec/figure_spec.cpp spec/study.cpp)
+add_library(shear3d_spec STATIC spec/toml_support.cpp spec/cell_spec.cpp spec/figure_spec.cpp spec/study.cpp
+                                 spec/accuracy_spec.cpp)
 target_link_libraries(shear3d_spec PUBLIC shear3d_physics PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(shear3d_spec PRIVATE -Wall -Wextra)
 
@@ -97,7 +98,7 @@ add_dependencies(shear3d_revision shear3d_revision_file)
 
 # The command-line application: build/bin/shear3d.
 add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp apps/start_state.cpp apps/cost_estimate.cpp apps/bottom_command.cpp apps/import_lammps_command.cpp
-                       apps/plan_command.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp apps/pool_command.cpp
+                       apps/plan_command.cpp apps/plan_rules.cpp apps/accuracy_plan_command.cpp apps/accuracy_command.cpp apps/target_command.cpp apps/pooled_onset.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp apps/pool_command.cpp
                        apps/figures/figure_context.cpp apps/figures/builders.cpp apps/figures/fig1.cpp
                        apps/figures/fig2.cpp apps/figures/fig3.cpp apps/figures/fig4.cpp apps/figures/fig5.cpp)
 target_link_libraries(shear3d PRIVATE shear3d_spec shear3d_io shear3d_mpi shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt

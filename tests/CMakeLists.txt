@@ -55,7 +55,11 @@ shear3d_add_test(test_restart unit SOURCES unit/test_restart.cpp LIBS shear3d_io
 add_test(NAME batch_runner COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch.sh $<TARGET_FILE:shear3d>
                                    ${PROJECT_SOURCE_DIR}/experiments)
 set_tests_properties(batch_runner PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME accuracy_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_accuracy.sh $<TARGET_FILE:shear3d>
+                                     ${PROJECT_SOURCE_DIR}/experiments)
+set_tests_properties(accuracy_study PROPERTIES LABELS cli TIMEOUT 600)
 shear3d_add_test(test_study unit SOURCES unit/test_study.cpp LIBS shear3d_spec)
+shear3d_add_test(test_accuracy_spec unit SOURCES unit/test_accuracy_spec.cpp LIBS shear3d_spec)
 add_test(NAME docs_every_key COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.sh $<TARGET_FILE:shear3d>
                                      ${PROJECT_SOURCE_DIR}/experiments/README.md)
 set_tests_properties(docs_every_key PROPERTIES LABELS cli)
@@ -63,7 +67,7 @@ add_test(NAME smoke_preset COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_smoke_pr
                                    ${PROJECT_SOURCE_DIR}/experiments)
 set_tests_properties(smoke_preset PROPERTIES LABELS pipeline TIMEOUT 600)
 # The long ones first, so ctest -j keeps both cores busy to the end.
-set_tests_properties(smoke_preset batch_runner cli_contract PROPERTIES COST 1000)
+set_tests_properties(smoke_preset batch_runner cli_contract accuracy_study PROPERTIES COST 1000)
 shear3d_add_test(test_analysis unit SOURCES unit/test_analysis.cpp LIBS shear3d_analysis)
 shear3d_add_test(test_plot_io io SOURCES unit/test_plot_io.cpp LIBS shear3d_io shear3d_plot)
 

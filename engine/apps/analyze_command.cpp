@@ -20,6 +20,7 @@
 //                axial_tau_int_median, bins_without_plateau (surface + axial bins with grains where the
 //                blocking found no plateau), sample_interval}: integrated autocorrelation times in tau,
 //                var(mean) = 2 tau_int var / T (white noise: sample_interval / 2)
+//   target {observable, target, reached, met, averaged_time}   runs averaged to a target error only
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
@@ -29,6 +30,7 @@
 #include "analysis/ensemble.hpp"
 #include "analysis/profile_fits.hpp"
 #include "apps/commands.hpp"
+#include "apps/figure_numbers.hpp"
 #include "apps/json_numbers.hpp"
 #include "core/error.hpp"
 #include "io/run_file.hpp"
@@ -147,7 +149,36 @@ nlohmann::json correlation(const io::RunFileData& d) {
 
 }  // namespace
 
-int analyze_command(const std::string& run_file, const std::string& out_file) {
+const std::vector<FigureNumber>& figure_numbers() {
+  static const std::vector<FigureNumber> table = {
+      {"H_measured_over_Rs", "", "H_measured_over_Rs", "", "", false},
+      {"omega0_over_Omega", "", "omega0_over_Omega", "omega0_err", "omega0_err", false},
+      {"amplitude", "surface_fit", "amplitude", "amplitude_err", "amplitude_err", false},
+      {"R_c_over_Rs", "surface_fit", "R_c", "R_c_err", "R_c_err", true},
+      {"R_c_max_shear_over_Rs", "", "R_c_max_shear", "", "", true},
+      {"W_over_Rs", "surface_fit", "W", "W_err", "W_err", true},
+      {"a", "axial_fit", "a", "a_err", "a_err", false},
+      {"sigma_over_Rs", "axial_fit", "sigma", "sigma_err", "sigma_err", true},
+  };
+  return table;
+}
+
+const FigureNumber* figure_number(const std::string& name) {
+  for (const auto& q : figure_numbers())
+    if (name == q.name) return &q;
+  return nullptr;
+}
+
+double analysed(const nlohmann::json& j, const std::string& fit, const std::string& key) {
+  const nlohmann::json* o = &j;
+  if (!fit.empty()) {
+    if (!j.contains(fit) || j.at(fit).is_null() || !j.at(fit).value("ok", true)) return NAN;
+    o = &j.at(fit);
+  }
+  return o->contains(key) && o->at(key).is_number() ? o->at(key).get<double>() : NAN;
+}
+
+nlohmann::json analyse_run_file(const std::string& run_file) {
   const io::RunFileData d = io::read_run_file(run_file);
   const auto cfg = nlohmann::json::parse(d.config_json);
   // H is the fill height the pack was cut at (grain centres <= H), as in the spec; H_s (from the grain
@@ -169,6 +200,14 @@ int analyze_command(const std::string& run_file, const std::string& out_file) {
   out.update(fit_profiles(d, c, d.surface.omega_err, d.axial.omega_err));
   out["fixed_block_errors"] = fit_errors(fit_profiles(d, c, d.surface.omega_err_fixed, d.axial.omega_err_fixed));
   out["correlation"] = correlation(d);
+  if (!d.target.observable.empty())
+    out["target"] = {{"observable", d.target.observable}, {"target", d.target.target}, {"reached", finite_or_null(d.target.reached)},
+                     {"met", d.target.met}, {"averaged_time", d.target.averaged_time}};
+  return out;
+}
+
+int analyze_command(const std::string& run_file, const std::string& out_file) {
+  const nlohmann::json out = analyse_run_file(run_file);
   if (out_file.empty()) fmt::print("{}\n", out.dump(2));
   else io::write_text_atomically(out_file, out.dump(2) + "\n");
   return static_cast<int>(ExitCode::ok);

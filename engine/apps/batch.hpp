@@ -18,6 +18,8 @@ struct PlanArgs {
   std::vector<std::string> overrides;
   std::string results;                      // default results/<preset name>
   std::string shear3d;                      // the binary the makefile calls (default: this one)
+  std::vector<std::string> reuse;           // other results trees: finished runs and packs of the same id are hard-linked
+  std::string study;                        // a study spec other than the figures' (experiments/accuracy/<preset>.toml)
 };
 
 struct SummaryArgs {
@@ -27,6 +29,12 @@ struct SummaryArgs {
 };
 
 int plan_command(const PlanArgs& args);
+// plan --study experiments/accuracy/<preset>.toml: the accuracy-cost study's graph (apps/accuracy_plan_command.cpp).
+int accuracy_plan_command(const PlanArgs& args);
+// RESULTS/accuracy.json, ACCURACY.md and accuracy.png/.pdf from the study's pooled rows.
+int accuracy_command(const std::string& plan);
+// Whether a study's ensembles meet a target standard error NAME=ERROR, and the realisations that would.
+int target_command(const std::string& plan, const std::string& target, bool needed_only);
 int figure_command(const std::string& figure_plan);
 int summary_command(const SummaryArgs& args);
 // The realisations of one fill height (RESULTS/plan.json "heights", by label) pooled into

@@ -12,7 +12,10 @@
 #include <memory>
 #include <optional>
 
+#include <unistd.h>
+
 #include "apps/cost_estimate.hpp"
+#include "apps/figure_numbers.hpp"
 #include "apps/progress.hpp"
 #include "apps/start_state.hpp"
 #include "core/error.hpp"
@@ -142,6 +145,27 @@ int run_command(const RunArgs& a) {
     if (a.writes()) io::write_cell_checkpoint(checkpoint_path, k, spec.run_id);
   };
   hooks.resume = resume ? &*resume : nullptr;
+  // Averaging to a target: the observable's error is what `shear3d analyze` would report for the field so
+  // far, so it is measured the same way: the partial result written as a run file (every process its own,
+  // all alike: each holds the whole field), analysed, removed.
+  if (!spec.config.target_observable.empty()) {
+    const FigureNumber* q = figure_number(spec.config.target_observable);
+    if (!q || !*q->error) throw InputError("protocol.target_error: '" + spec.config.target_observable + "' has no within-run error");
+    hooks.measure_target = [&, q](const scene::CellRunResult& partial) {
+      const auto check = dir / fmt::format("target-check.{}.tmp.h5", static_cast<long>(::getpid()));
+      io::RunMetadata m = meta;
+      m.finished_utc = utc_now();
+      io::write_run_file(check, partial, m);
+      const nlohmann::json j = analyse_run_file(check.string());
+      std::filesystem::remove(check);
+      const double scale = q->per_rs ? 1.0 / spec.config.split_radius : 1.0;
+      const double e = analysed(j, q->fit, q->error) * scale;
+      if (a.writes())
+        fmt::print(stderr, "{}target: {} error {:.3g} after {:.1f} tau averaged (target {:.3g})\n", a.label.empty() ? "" : a.label + ": ",
+                   q->name, e, static_cast<double>(partial.omega.samples) * partial.omega.sample_interval, spec.config.target_error);
+      return e;
+    };
+  }
   scene::CellRunResult result;
   try {
     result = scene::run_cell(spec.config, progress_fn(progress), snapshot, hooks, start.start ? &*start.start : nullptr, a.domain);
@@ -175,6 +199,16 @@ int run_command(const RunArgs& a) {
     fmt::print("  {:<13} {:>9} steps {:8.1f} s  {:.3g} particle-steps/s\n", s.name, s.steps, s.wall_s, s.particle_steps_per_s);
   fmt::print("wrote {}  (wall {:.1f} s)\n", run_path.string(), result.wall_s);
   if (snapshots) fmt::print("wrote {} and {}\n", snapshots->path().string(), io::H5mdSnapshotWriter::xdmf_path(snapshots->path()).string());
+  if (!result.target.observable.empty()) {
+    const auto& t = result.target;
+    fmt::print("target: {} error {:.3g} {} {:.3g} after {:.1f} tau averaged ({:.1f} s past protocol.average_time)\n", t.observable,
+               t.reached, t.met ? "<=" : "still above", t.target, t.averaged_time, t.extra_wall_s);
+    if (!t.met) {
+      fmt::print(stderr, "error: the target {} <= {:.3g} was not reached within protocol.max_average_time ({:.1f} tau averaged, error "
+                         "{:.3g}); the run is kept in {}\n", t.observable, t.target, t.averaged_time, t.reached, run_path.string());
+      return static_cast<int>(ExitCode::failure);
+    }
+  }
   return static_cast<int>(ExitCode::ok);
 }
 
@@ -293,7 +327,19 @@ int pack_command(const PackArgs& a) {
   const std::filesystem::path out = a.out.empty() ? pack_file(a.packs_dir, spec) : std::filesystem::path(a.out);
   Progress progress(a.quiet || !a.writes());
   const auto t0 = std::chrono::steady_clock::now();
-  make_pack(spec, out, progress_fn(progress), a.domain);
+  // A pack that cannot be settled (unstable, or not settled in time) leaves PACK.failed.txt with the
+  // reason, as a run leaves run.failed.txt: a study reports its runs with that diagnosis.
+  const std::filesystem::path failure = out.string() + ".failed.txt";
+  try {
+    make_pack(spec, out, progress_fn(progress), a.domain);
+  } catch (const std::exception& e) {
+    if (a.writes()) {
+      std::filesystem::create_directories(out.parent_path().empty() ? "." : out.parent_path());
+      io::write_text_atomically(failure, std::string(e.what()) + "\n");
+    }
+    throw;
+  }
+  if (a.writes()) std::filesystem::remove(failure);
   progress.finish();
   if (!a.writes()) return static_cast<int>(ExitCode::ok);
   fmt::print("wrote {} (pack {}, H = {:.4g} d, {:.1f} s)\n", out.string(), spec.pack_id, spec.initial.pack_height,

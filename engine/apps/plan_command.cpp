@@ -8,6 +8,7 @@
 
 #include "apps/batch.hpp"
 #include "apps/cost_estimate.hpp"
+#include "apps/plan_rules.hpp"
 #include "core/error.hpp"
 #include "io/text_file.hpp"
 #include "spec/study.hpp"
@@ -18,37 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string preset_path(const PlanArgs& a) {
-  if (a.preset.empty()) return "";
-  if (fs::is_regular_file(a.preset)) return a.preset;
-  const fs::path named = fs::path(a.experiments) / "presets" / (a.preset + ".toml");
-  if (fs::is_regular_file(named)) return named.string();
-  throw InputError("no preset '" + a.preset + "': neither a file nor " + named.string());
-}
-
-// Single quotes for the shell (make passes recipe lines to /bin/sh); '$' doubled for make.
-std::string sh(const std::string& s) {
-  std::string out = "'";
-  for (char ch : s) out += ch == '\'' ? std::string("'\\''") : ch == '$' ? std::string("$$") : std::string(1, ch);
-  return out + "'";
-}
-
 std::string h_label(double h, double rs) { return fmt::format("H={:.2f}R_s", h / rs); }
-
-// The name of a fill height's ensemble: "H0.400Rs" (no '=' or ':', which make would misread), made
-// unique among those already taken by a suffix.
-std::string ensemble_label(double h, double rs, const std::vector<std::string>& taken) {
-  const std::string base = fmt::format("H{:.3f}Rs", h / rs);
-  std::string label = base;
-  for (int k = 2; std::find(taken.begin(), taken.end(), label) != taken.end(); ++k) label = base + "-" + std::to_string(k);
-  return label;
-}
 
 }  // namespace
 
 int plan_command(const PlanArgs& a) {
   const fs::path exp(a.experiments);
-  const std::string preset = preset_path(a);
+  const std::string preset = preset_path(a.experiments, a.preset);
   spec::StudyInputs in;
   in.cell_spec = (exp / "cell.toml").string();
   if (fs::is_regular_file(exp / "sweep.toml")) in.layers.push_back((exp / "sweep.toml").string());
@@ -66,16 +43,12 @@ int plan_command(const PlanArgs& a) {
   const std::string preset_name = preset.empty() ? "base" : fs::path(preset).stem().string();
   const fs::path R = a.results.empty() ? fs::path("results") / preset_name : fs::path(a.results);
   // make cannot quote target names: refuse what it would misread.
-  for (const std::string& p : {R.string(), fs::absolute(a.experiments).string()})
-    if (p.find_first_of(" \t#$:%;'\"\\") != std::string::npos)
-      throw InputError("'" + p + "': the results and experiments paths must not contain spaces or any of # $ : % ; ' \" \\ (make)");
+  for (const std::string& p : {R.string(), fs::absolute(a.experiments).string()}) require_make_safe(p);
   const double rs = study.base.config.split_radius;
   auto run_dir = [&](const spec::StudyRun& r) { return (R / "runs" / r.run_id).string(); };
   auto pack_path = [&](const spec::StudyRun& r) { return (R / "packs" / (r.pack_id + ".h5")).string(); };
 
-  std::string spec_args = sh(in.cell_spec);
-  for (const auto& l : in.layers) spec_args += " --preset " + sh(l);
-  for (const auto& o : in.overrides) spec_args += " --set " + sh(o);
+  const std::string spec_args = sh(in.cell_spec) + spec_words(in.layers, in.overrides);
 
   // Tallest runs first: with make -j the longest jobs start early and the batch ends sooner (longest
   // processing time first, Graham 1969). The realisations of a height stay in order.
@@ -116,27 +89,28 @@ int plan_command(const PlanArgs& a) {
   // The packs alone, so that a batch can make them before any run (make reproduce does): every run is
   // then ready at once and make -j starts them in the listed order, tallest first.
   mk += ".PHONY: packs\npacks:" + all_packs + "\n\n";
+  for (const auto& r : study.runs) {
+    link_finished_run(run_dir(r), a.reuse);  // the same id in another tree: the same result
+    if (r.uses_pack && !fs::exists(run_dir(r) + "/run.h5")) link_finished_pack(pack_path(r), a.reuse);
+  }
   for (const auto& r : study.runs)
     if (r.uses_pack && packs.insert(r.pack_id).second)
-      mk += fmt::format("{}:\n\t$(LAUNCH) $(SHEAR3D) pack $(SPEC_ARGS){} --expect-id {} --out $@\n\n", pack_path(r),
-                        r.realisation > 0 ? " --set " + sh(r.seed_set) : "", r.pack_id);
+      mk += pack_rule(pack_path(r), "$(SPEC_ARGS)" + (r.realisation > 0 ? " --set " + sh(r.seed_set) : ""), r.pack_id);
   for (const std::size_t i : order) {
     const auto& r = study.runs[i];
     // The pack is needed only by runs still to make (a finished run does not bring back a deleted pack).
     const bool needs_pack = r.uses_pack && !fs::exists(run_dir(r) + "/run.h5");
     const std::string label = h_label(r.fill_height, rs) + (study.realisations > 1 ? fmt::format(" r{}", r.realisation) : "");
-    mk += fmt::format("{}/run.h5:{}\n\t$(LAUNCH) $(SHEAR3D) run $(SPEC_ARGS) --set {}{} --expect-id {} --packs {} --out {} --label {}\n\n",
-                      run_dir(r), needs_pack ? " | " + pack_path(r) : "", sh(r.fill_height_set),
-                      r.realisation > 0 ? " --set " + sh(r.seed_set) : "", r.run_id, (R / "packs").string(), run_dir(r),
-                      sh(label + " " + r.run_id.substr(0, 8)));
-    // The analysis is milliseconds: redone whenever the binary changes, never re-simulated for it.
-    mk += fmt::format("{0}/analysis.json: {0}/run.h5 $(SHEAR3D)\n\t$(SHEAR3D) analyze {0}/run.h5 --out $@\n\n", run_dir(r));
+    mk += run_rule(run_dir(r), pack_path(r), needs_pack,
+                   "$(SPEC_ARGS) --set " + sh(r.fill_height_set) + (r.realisation > 0 ? " --set " + sh(r.seed_set) : ""), r.run_id,
+                   (R / "packs").string(), label + " " + r.run_id.substr(0, 8));
+    mk += analysis_rule(run_dir(r));
   }
   // The pooling: per fill height, the realisations' analyses and fields into one ensemble.
   for (std::size_t i = 0; i < sweep.size(); ++i) {
-    std::string deps;
-    for (const std::size_t k : study.runs_at(i)) deps += " " + run_dir(study.runs[k]) + "/analysis.json";
-    mk += fmt::format("{0}: {1}/plan.json{2}\n\t$(SHEAR3D) pool {1}/plan.json {3}\n\n", ensemble_file(i), R.string(), deps, labels[i]);
+    std::vector<std::string> dirs;
+    for (const std::size_t k : study.runs_at(i)) dirs.push_back(run_dir(study.runs[k]));
+    mk += pool_rule(ensemble_file(i), (R / "plan.json").string(), dirs, labels[i]);
   }
 
   nlohmann::json top;

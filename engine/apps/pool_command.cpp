@@ -22,6 +22,7 @@
 
 #include "analysis/ensemble.hpp"
 #include "apps/batch.hpp"
+#include "apps/figure_numbers.hpp"
 #include "apps/json_numbers.hpp"
 #include "core/error.hpp"
 #include "io/run_file.hpp"
@@ -32,37 +33,6 @@ namespace dem::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-// analysis.json's number `key` (in the object `fit`, "" for the top level); NaN if absent or the fit is flagged.
-double analysed(const nlohmann::json& j, const std::string& fit, const std::string& key) {
-  const nlohmann::json* o = &j;
-  if (!fit.empty()) {
-    if (!j.contains(fit) || j.at(fit).is_null() || !j.at(fit).value("ok", true)) return NAN;
-    o = &j.at(fit);
-  }
-  return o->contains(key) && o->at(key).is_number() ? o->at(key).get<double>() : NAN;
-}
-
-// A figure number of a run: where it sits in analysis.json, and its scale (1/R_s for lengths in R_s).
-struct Quantity {
-  const char* name;
-  const char* fit;  // "" for a top-level key
-  const char* key;
-  const char* error;  // key of its within-run error in the same object ("" if none)
-  const char* fixed;  // key of the fixed-block error in fixed_block_errors ("" if none)
-  bool per_rs;        // the value (and errors) divided by R_s
-};
-
-const Quantity kQuantities[] = {
-    {"H_measured_over_Rs", "", "H_measured_over_Rs", "", "", false},
-    {"omega0_over_Omega", "", "omega0_over_Omega", "omega0_err", "omega0_err", false},
-    {"amplitude", "surface_fit", "amplitude", "amplitude_err", "amplitude_err", false},
-    {"R_c_over_Rs", "surface_fit", "R_c", "R_c_err", "R_c_err", true},
-    {"R_c_max_shear_over_Rs", "", "R_c_max_shear", "", "", true},
-    {"W_over_Rs", "surface_fit", "W", "W_err", "W_err", true},
-    {"a", "axial_fit", "a", "a_err", "a_err", false},
-    {"sigma_over_Rs", "axial_fit", "sigma", "sigma_err", "sigma_err", true},
-};
 
 nlohmann::json pooled_json(const std::vector<double>& values, const std::vector<double>& errors,
                            const std::vector<double>& errors_fixed) {
@@ -103,15 +73,17 @@ void add_profile(BinPool& pool, std::vector<double>& x, const io::RunProfile& p,
 int pool_command(const std::string& plan_path, const std::string& label) {
   const auto plan = nlohmann::json::parse(io::read_text(plan_path));
   const fs::path R = fs::path(plan_path).parent_path();  // this tree's runs, wherever the plan was made
-  const double rs = plan.at("split_radius").get<double>();
   const nlohmann::json* height = nullptr;
   for (const auto& h : plan.at("heights"))
     if (h.at("label") == label) height = &h;
   if (!height) throw InputError(plan_path + ": no fill height labelled '" + label + "' (see its \"heights\")");
+  // The study's R_s, or the ensemble's own where the rows of a study differ in size (the accuracy study).
+  const double rs = height->contains("split_radius") ? height->at("split_radius").get<double>() : plan.at("split_radius").get<double>();
 
   nlohmann::json out = {{"H", height->at("H")}, {"H_over_Rs", height->at("H_over_Rs")}, {"label", label},
                         {"realisations", height->at("runs").size()}, {"runs", nlohmann::json::array()}};
-  const std::size_t nq = std::size(kQuantities);
+  const auto& kQuantities = figure_numbers();
+  const std::size_t nq = kQuantities.size();
   std::vector<std::vector<double>> values(nq), errors(nq), fixed(nq);
   int decaying = 0, known = 0;
   nlohmann::json decay_values = nlohmann::json::array();
@@ -131,7 +103,7 @@ int pool_command(const std::string& plan_path, const std::string& label) {
     out["runs"].push_back({{"id", id}, {"realisation", realisation}, {"seed", d.seed}});
     const auto fixed_errors = j.contains("fixed_block_errors") ? j.at("fixed_block_errors") : nlohmann::json::object();
     for (std::size_t q = 0; q < nq; ++q) {
-      const Quantity& Q = kQuantities[q];
+      const FigureNumber& Q = kQuantities[q];
       const double scale = Q.per_rs ? 1.0 / rs : 1.0;
       const double v = analysed(j, Q.fit, Q.key) * scale;
       values[q].push_back(v);

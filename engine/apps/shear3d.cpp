@@ -2,6 +2,9 @@
 //   shear3d run SPEC --out DIR [--preset FILE ...] [--set key=value ...]   simulate, write DIR/run.h5
 //   shear3d pack SPEC [--out FILE]                      settle the shared pack runs are cut from
 //   shear3d plan [EXPERIMENTS] --preset P [--results DIR]   the batch as a makefile (make reproduce)
+//   shear3d plan [EXPERIMENTS] --study ACCURACY.toml    the accuracy-cost study's batch (make accuracy)
+//   shear3d accuracy RESULTS/plan.json                  its table (ACCURACY.md, accuracy.json) and plot
+//   shear3d target RESULTS/plan.json R_c=0.01           does the study meet a target standard error?
 //   shear3d figure RESULTS/<fig>/plan.json               gather a figure's runs
 //   shear3d summary RESULTS/plan.json --since T          runs done / reused / failed after a batch
 //   shear3d analyze DIR/run.h5                           omega_0, R_c, W, a, sigma as JSON
@@ -69,6 +72,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--label", run.label, "prefix of the progress lines (batches)");
   run_cmd->add_option("--expect-id", run.expect_id, "fail (exit 2) unless the spec resolves to this run id (batches)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress on stderr");
+  std::string target_error, max_average_time;
+  run_cmd->add_option("--target-error", target_error,
+                      "average until this observable's within-run error is at most the value: R_c=0.005 (R_c/R_s; W, omega0, A, a, "
+                      "sigma), as --set protocol.target_error=...");
+  run_cmd->add_option("--max-average-time", max_average_time, "with --target-error: the longest averaging, tau (default 10 x average_time)");
 
   app::PackArgs pack;
   auto* pack_cmd = spec_command(cli, "pack", "settle the shared tall pack of a spec (initial.pack_height) and write it", pack);
@@ -94,7 +102,21 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   plan_cmd->add_option("--preset", plan.preset, "preset file, or name under EXPERIMENTS/presets/");
   plan_cmd->add_option("--set", plan.overrides, "override a spec key for every run: section.key=value (repeatable)");
-  plan_cmd->add_option("--results", plan.results, "output tree (default results/<preset>)");
+  plan_cmd->add_option("--results", plan.results, "output tree (default results/<preset>, results/accuracy[-<study>])");
+  plan_cmd->add_option("--study", plan.study, "an accuracy study spec (experiments/accuracy/<preset>.toml) instead of the figures")
+      ->check(CLI::ExistingFile);
+  plan_cmd->add_option("--reuse", plan.reuse, "another results tree: its finished runs and packs of the same id are linked, not re-run (repeatable)");
+
+  std::string target_plan, target_goal;
+  bool target_needed = false;
+  auto* target_cmd = cli.add_subcommand("target", "does a study meet a target standard error? RESULTS/plan.json R_c=0.01");
+  target_cmd->add_option("plan", target_plan, "RESULTS/plan.json")->required()->check(CLI::ExistingFile);
+  target_cmd->add_option("target", target_goal, "NAME=ERROR (R_c, W, omega0, A, a, sigma; lengths in R_s)")->required();
+  target_cmd->add_flag("--needed", target_needed, "print only the realisations needed (0: met)");
+
+  std::string accuracy_plan;
+  auto* accuracy_cmd = cli.add_subcommand("accuracy", "the accuracy-cost table and plot of a planned accuracy study");
+  accuracy_cmd->add_option("plan", accuracy_plan, "RESULTS/plan.json of `plan --study`")->required()->check(CLI::ExistingFile);
 
   std::string figure_plan;
   auto* figure_cmd = cli.add_subcommand("figure", "gather a figure's runs (RESULTS/<figure>/plan.json -> runs.json)");
@@ -157,6 +179,9 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
   }
   for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
+  // The target is physics of the run (it sets how long it averages): spec keys, in the run id.
+  if (!target_error.empty()) run.overrides.push_back("protocol.target_error=" + target_error);
+  if (!max_average_time.empty()) run.overrides.push_back("protocol.max_average_time=" + max_average_time);
   run.domain = pack.domain = bench.domain = mpi.domain();
   if (mpi.active() && mpi.ranks() > 1 && !*run_cmd && !*pack_cmd && !*bench_cmd) {
     if (mpi.rank() == 0)
@@ -186,9 +211,11 @@ int main(int argc, char** argv) {
       std::error_code ec;  // the makefile must find this binary from anywhere: its absolute path
       const auto self = std::filesystem::canonical("/proc/self/exe", ec);
       plan.shear3d = ec ? std::filesystem::absolute(argv[0]).string() : self.string();
-      return app::plan_command(plan);
+      return plan.study.empty() ? app::plan_command(plan) : app::accuracy_plan_command(plan);
     }
     if (*figure_cmd) return app::figure_command(figure_plan);
+    if (*accuracy_cmd) return app::accuracy_command(accuracy_plan);
+    if (*target_cmd) return app::target_command(target_plan, target_goal, target_needed);
     if (*summary_cmd) return app::summary_command(summary);
     if (*report_cmd) return app::report_command(report_plan);
     if (*pool_cmd) return app::pool_command(pool_plan, pool_label);

@@ -55,6 +55,9 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "sample_interval", c.sample_interval);
   f("", "blocks", c.blocks);
   f("", "checkpoint_interval", c.checkpoint_interval);
+  f("", "target_observable", c.target_observable);
+  f("", "target_error", c.target_error);
+  f("", "max_average_time", c.max_average_time);
   f("", "bin_dr", c.bin_dr);
   f("", "bin_dh", c.bin_dh);
   f("", "surface_depth", c.surface_depth);
@@ -63,7 +66,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "seed", c.seed);
 }
 // A new CellConfig field changes its size: add it to visit_config, then update this number.
-static_assert(sizeof(CellConfig) == 384, "CellConfig changed: record the new field in visit_config");
+static_assert(sizeof(CellConfig) == 432, "CellConfig changed: record the new field in visit_config");
 
 std::string config_json(const CellConfig& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -205,6 +208,15 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   f.create_group("/packing");
   write_packing_attributes(f, "/packing", r.packing);
 
+  if (!r.target.observable.empty()) {
+    f.create_group("/target");
+    f.set_attribute("/target", "observable", r.target.observable);
+    f.set_attribute("/target", "target", r.target.target);
+    f.set_attribute("/target", "reached", r.target.reached);
+    f.set_attribute("/target", "met", std::int64_t{r.target.met ? 1 : 0});
+    f.set_attribute("/target", "averaged_time", r.target.averaged_time);
+    f.set_attribute("/target", "extra_wall_s", r.target.extra_wall_s);
+  }
   f.create_group("/settle");
   f.set_attribute("/settle", "time", r.settle.time);
   f.set_attribute("/settle", "ke_per_grain", r.settle.ke_per_grain);
@@ -284,6 +296,14 @@ RunFileData read_run_file(const std::filesystem::path& path) {
   d.cpu_s = f.has_attribute("/", "cpu_s") ? f.read_attribute_double("/", "cpu_s") : NAN;
   d.particle_steps_per_s = f.read_attribute_double("/", "particle_steps_per_s");
   d.resumed_from_step = f.read_attribute_int64("/", "resumed_from_step");
+  if (f.has_attribute("/target", "observable")) {
+    d.target.observable = f.read_attribute_string("/target", "observable");
+    d.target.target = f.read_attribute_double("/target", "target");
+    d.target.reached = f.read_attribute_double("/target", "reached");
+    d.target.met = f.read_attribute_int64("/target", "met") != 0;
+    d.target.averaged_time = f.read_attribute_double("/target", "averaged_time");
+    d.target.extra_wall_s = f.read_attribute_double("/target", "extra_wall_s");
+  }
   if (f.has_attribute("/settle", "wall_s")) d.settle_wall_s = f.read_attribute_double("/settle", "wall_s");
   if (f.has_attribute("/settle", "cpu_s")) d.settle_cpu_s = f.read_attribute_double("/settle", "cpu_s");
   d.config_json = f.read_string("/parameters/config");

@@ -54,6 +54,9 @@
 //                            (bulk fraction x cell area), d; rough in packs a few grains deep), top_centre (d)
 //   /settle            attrs time (tau), ke_per_grain (m g d); wall_s, cpu_s (s) of building and settling
 //                            the pack the run was cut from, where the pack recorded them
+//   /target            attrs observable, target, reached (the within-run error at the end), met (1/0),
+//                            averaged_time (tau), extra_wall_s (s past protocol.average_time): only in
+//                            runs with protocol.target_error
 //   /drive             attrs torque, torque_err, torque_err_fixed (m g d, on the rotating disk),
 //                            torque_tau_int (tau), torque_plateau (1/0)
 //   /measurement       attrs samples, blocks (the fixed ones), sample_interval (tau, as stepped)
@@ -115,6 +118,7 @@ struct RunFileData {
   double particle_steps_per_s = 0.0;  // driven stages
   std::int64_t resumed_from_step = -1;
   double settle_wall_s = NAN, settle_cpu_s = NAN;  // /settle: the pack's (or settling's) cost, if recorded
+  scene::TargetOutcome target;  // /target, if the run averaged to a target (observable empty otherwise)
 };
 
 // Throws std::runtime_error if the file is not a shear3d run file of this version (a format 1 file: "written

@@ -45,6 +45,12 @@ struct CellConfig {
   double sample_interval = 0.1;             // tau between samples
   int blocks = 10;                          // equal blocks of the fixed-block error (kept for comparison)
   double checkpoint_interval = 10.0;        // tau between checkpoints of the driven stages; 0: none
+  // Averaging to a target (protocol.target_error): after average_time, keep averaging in fixed blocks until
+  // the within-run error of target_observable (a name of the analysis, e.g. "R_c_over_Rs") is at most
+  // target_error, or max_average_time (0: 10 x average_time) is reached. "" : averaging for average_time.
+  std::string target_observable;
+  double target_error = 0.0;
+  double max_average_time = 0.0;            // tau
   // measurement
   double bin_dr = 0.5, bin_dh = 0.5;        // d
   double surface_depth = 1.0;               // d

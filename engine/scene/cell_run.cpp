@@ -209,6 +209,10 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     run_until(*sim, end, hooks, state(name));
     sim->clear_observers();
     StageTiming t{name, sim->step() - from, seconds_since(t0), 0.0};
+    if (!out.stages.empty() && out.stages.back().name == name) {  // a stage extended (averaging to a target)
+      t.steps += out.stages.back().steps, t.wall_s += out.stages.back().wall_s;
+      out.stages.pop_back();
+    }
     t.particle_steps_per_s = t.wall_s > 0 ? static_cast<double>(t.steps) * sim->total_grains() / t.wall_s : 0.0;
     out.stages.push_back(t);
   };
@@ -219,10 +223,38 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
   // Average: the field (and snapshots) sample on global step numbers.
   if (hooks.resume && hooks.resume->stage == "average") field.restore(hooks.resume->field);
   SnapshotObserver snap(snapshot);
-  sim->add_observer(&field, sample_every);
-  if (snapshot && c.snapshot_interval > 0.0) sim->add_observer(&snap, std::max(1L, c.steps(c.snapshot_interval)));
-  driven_stage("average", average_end);
+  auto average_to = [&](long end) {
+    sim->add_observer(&field, sample_every);
+    if (snapshot && c.snapshot_interval > 0.0) sim->add_observer(&snap, std::max(1L, c.steps(c.snapshot_interval)));
+    driven_stage("average", end);
+  };
+  average_to(average_end);
   out.omega = field.result();
+  // Averaging to a target: at the end of each stretch the hook measures the observable's within-run error
+  // on the field so far; while it is above the target, the averaging goes on to the time the error's
+  // 1/sqrt(T) decay says it needs (10% more, whole fixed blocks, at least one), up to the longest allowed.
+  // Every decision is taken on the field at a block boundary, so a resumed run takes the same ones.
+  if (!c.target_observable.empty()) {
+    const auto t_target = Clock::now();
+    const long block_steps = sample_every * samples_per_block;
+    const double longest = c.max_average_time > 0.0 ? c.max_average_time : 10.0 * c.average_time;
+    const long max_end = transient_end + std::max(average_steps, block_steps * static_cast<long>(std::floor(longest / (block_steps * c.dt))));
+    out.target.observable = c.target_observable;
+    out.target.target = c.target_error;
+    for (;;) {
+      out.target.reached = hooks.measure_target ? hooks.measure_target(out) : NAN;
+      const long done = average_end - transient_end;
+      if (out.target.reached <= c.target_error || average_end >= max_end) break;
+      const double need = std::isfinite(out.target.reached) ? done * 1.1 * std::pow(out.target.reached / c.target_error, 2.0) : 2.0 * done;
+      const long blocks = std::max(1L, static_cast<long>(std::ceil((need - done) / block_steps)));
+      average_end = std::min(max_end, average_end + blocks * block_steps);
+      average_to(average_end);
+      out.omega = field.result();
+    }
+    out.target.met = out.target.reached <= c.target_error;
+    out.target.averaged_time = static_cast<double>(average_end - transient_end) * c.dt;
+    out.target.extra_wall_s = seconds_since(t_target);
+  }
   out.neighbor_builds = sim->neighbor_builds();
   out.final_state = sim->capture();
   out.wall_s = seconds_since(t_all);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "measure/omega_field.hpp"
@@ -19,6 +20,16 @@ struct StageTiming {
   double particle_steps_per_s = 0.0;
 };
 
+// How averaging to a target ended (CellConfig::target_observable; empty observable: not asked).
+struct TargetOutcome {
+  std::string observable;
+  double target = 0.0;
+  double reached = std::numeric_limits<double>::quiet_NaN();  // the within-run error at the end
+  bool met = false;
+  double averaged_time = 0.0;  // tau averaged in all
+  double extra_wall_s = 0.0;   // wall time past protocol.average_time (this process, this invocation)
+};
+
 struct CellRunResult {
   CellConfig config;
   PackingStats packing;              // after trimming
@@ -32,6 +43,7 @@ struct CellRunResult {
   double particle_steps_per_s = 0.0; // of the driven stages (transient + average) run by this process
   long resumed_from_step = -1;       // >= 0: this process resumed a checkpoint taken at that step
   SimulationState final_state;       // the grains at the end (a later run may start from them)
+  TargetOutcome target;              // averaging to a target, if the config asks for it
 };
 
 // Called as stages progress: (stage name, steps done in stage, steps in stage, simulation).
@@ -55,6 +67,9 @@ struct CheckpointHooks {
   long every_steps = 0;                               // 0: no checkpoints
   std::function<void(const CellCheckpoint&)> save;    // called at global multiples of every_steps
   const CellCheckpoint* resume = nullptr;             // continue this run instead of starting one
+  // With a target (CellConfig::target_observable): the observable's within-run error from the result so
+  // far (its omega field filled in); NaN if it cannot be measured yet.
+  std::function<double(const CellRunResult&)> measure_target;
 };
 
 // Grains to start from instead of inserting and settling them: the shared pack, an earlier run's final

@@ -42,7 +42,14 @@ struct Values {
   std::vector<double> sweep_heights = {};
   int realisations = 1;
   bool check_dt = true;  // integration.check_dt: refuse a dt too large for the contact time
+  std::string target_error;  // protocol.target_error as written ("R_c=0.005"); parsed into the cell
 };
+
+// The observables protocol.target_error can name (the figure numbers of a run's analysis), with the
+// short names accepted for them.
+const std::vector<std::pair<std::string, std::string>> kTargetNames = {
+    {"R_c_over_Rs", "R_c"}, {"W_over_Rs", "W"}, {"omega0_over_Omega", "omega0"}, {"amplitude", "A"},
+    {"a", "a"}, {"sigma_over_Rs", "sigma"}};
 
 enum class Kind { real, length, integer, boolean, text, seed, path, type_map, length_list };
 
@@ -171,6 +178,16 @@ const std::vector<KeyDef>& keys() {
       0.0, kInf, true);
     R("protocol", "sample_interval", "tau", "time between samples",
       [](Values& v) -> double& { return v.cell.sample_interval; }, 0.0, kInf, true);
+    t.push_back({"protocol", "target_error", Kind::text, "-",
+                 "keep averaging, in fixed blocks, until the within-run (blocking) error of this observable is at most "
+                 "the value: \"R_c=0.005\" (R_c/R_s; also W, omega0, A, a, sigma, or their full names R_c_over_Rs ...); "
+                 "protocol.average_time is the least averaged, protocol.max_average_time the most (\"\": off)",
+                 {}, {}, {}, [](Values& v) -> std::string& { return v.target_error; }});
+    t.back().id_default = "\"\"";
+    R("protocol", "max_average_time", "tau", "with protocol.target_error: the longest averaging (0: 10 x average_time); "
+      "reaching it without the target fails the run, its run.h5 kept",
+      [](Values& v) -> double& { return v.cell.max_average_time; }, 0.0, kInf, false);
+    t.back().id_default = "0.0";
     t.push_back({"protocol", "blocks", Kind::integer, "-", "equal blocks of the fixed-block error kept for comparison (*_err_fixed); the reported errors come from the blocking analysis (>= 2)", {},
                  [](Values& v) -> int& { return v.cell.blocks; }, {}, {}, 2, 1e6});
     R("protocol", "checkpoint_interval", "tau", "checkpoints of the driven stages every (0: none); a repeated run resumes",
@@ -621,6 +638,30 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
   }
   if (!applied.set_keys.count("geometry.outer_radius")) c.cell.outer_radius = 1.3018 * rs;
   if (!applied.set_keys.count("contact.k_t")) c.cell.contact.k_t = c.cell.contact.k_n * 2.0 / 7.0;  // as contact_params.hpp
+  c.cell.target_observable.clear();
+  c.cell.target_error = 0.0;
+  if (!c.target_error.empty()) {
+    const std::string at = applied.set_keys.count("protocol.target_error") ? applied.set_keys.at("protocol.target_error").where : name + ":1:1";
+    const auto eq = c.target_error.find('=');
+    std::string names;
+    for (const auto& [full, short_name] : kTargetNames) names += (names.empty() ? "" : ", ") + short_name;
+    const std::string observable = eq == std::string::npos ? "" : c.target_error.substr(0, eq);
+    for (const auto& [full, short_name] : kTargetNames)
+      if (observable == full || observable == short_name) c.cell.target_observable = full;
+    double x = 0.0;
+    const char* b = eq == std::string::npos ? nullptr : c.target_error.c_str() + eq + 1;
+    const char* e = c.target_error.c_str() + c.target_error.size();
+    const auto res = b ? std::from_chars(b, e, x) : std::from_chars_result{e, std::errc::invalid_argument};
+    if (c.cell.target_observable.empty() || res.ec != std::errc() || res.ptr != e || !(x > 0.0) || !std::isfinite(x))
+      throw SpecError(at + ": protocol.target_error: expected \"<observable>=<error > 0>\" with one of " + names + ", got \"" +
+                      c.target_error + "\"");
+    c.cell.target_error = x;
+    if (c.cell.max_average_time > 0.0 && c.cell.max_average_time < c.cell.average_time)
+      throw SpecError((applied.set_keys.count("protocol.max_average_time") ? applied.set_keys.at("protocol.max_average_time").where : at) +
+                      ": protocol.max_average_time is below protocol.average_time");
+  } else if (c.cell.max_average_time > 0.0) {
+    throw SpecError(applied.set_keys.at("protocol.max_average_time").where + ": protocol.max_average_time needs protocol.target_error");
+  }
   if (!applied.set_keys.count("initial.pack_height")) c.initial.pack_height = 1.2 * rs;
   const std::vector<std::string> sources = {"settle", "pack", "state", "lammps"};
   c.initial.source = static_cast<InitialSource>(std::find(sources.begin(), sources.end(), c.initial_source) - sources.begin());
@@ -647,6 +688,12 @@ ResolvedSpec load_cell_spec(const std::string& path, const std::vector<std::stri
   std::vector<SpecLayer> layers;
   for (const auto& p : presets) layers.push_back({read_text_file(p), p});
   return parse_cell_spec(read_text_file(path), path, overrides, layers);
+}
+
+std::string target_observable(const std::string& name) {
+  for (const auto& [full, short_name] : kTargetNames)
+    if (name == full || name == short_name) return full;
+  return "";
 }
 
 std::string describe_keys() {

@@ -53,6 +53,10 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name,
                              const std::vector<std::string>& overrides = {},
                              const std::vector<SpecLayer>& presets = {});
 
+// The full name of an observable protocol.target_error (and a study's TARGET) may name: "R_c" or
+// "R_c_over_Rs" -> "R_c_over_Rs"; "" if it names none.
+std::string target_observable(const std::string& name);
+
 // The documentation of every key: section.key, unit, default, meaning (for `shear3d check --keys`).
 std::string describe_keys();
 

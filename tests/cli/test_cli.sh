@@ -68,5 +68,24 @@ for d in /field/omega /field/omega_err /profiles/axial/omega /profiles/surface/o
 done
 [ -f "$tmp/killed/checkpoint.h5" ] && { echo "FAIL resume: checkpoint left after completion"; fails=$((fails + 1)); } || passes=$((passes + 1))
 
+# Averaging to a target error (--target-error = protocol.target_error): the error reached is at most the
+# target, a tighter target averages longer, an unreachable one fails (exit 1) and says so with run.h5 kept.
+target=(--quiet --set geometry.split_radius=4 --set geometry.fill_height=2.0 --set protocol.transient_time=0.5
+        --set protocol.average_time=2.0 --set protocol.blocks=4 --set integration.dt=5e-4)
+ok() { passes=$((passes + 1)); }
+bad() { echo "FAIL $1"; fails=$((fails + 1)); }
+attr() { h5dump -a "/target/$2" "$1" 2>/dev/null | awk '/\(0\)/ {print $2}'; }
+expect target_loose 0 "$bin" run "$spec" --out "$tmp/tl" "${target[@]}" --target-error omega0=0.25 --max-average-time 40
+expect target_tight 0 "$bin" run "$spec" --out "$tmp/tt" "${target[@]}" --target-error omega0=0.15 --max-average-time 40
+if awk -v a="$(attr "$tmp/tl/run.h5" reached)" -v b="$(attr "$tmp/tt/run.h5" reached)" 'BEGIN { exit !(a <= 0.25 && b <= 0.15) }'; then ok; else
+  bad "target: reached $(attr "$tmp/tl/run.h5" reached), $(attr "$tmp/tt/run.h5" reached) above 0.25, 0.15"; fi
+if awk -v a="$(attr "$tmp/tl/run.h5" averaged_time)" -v b="$(attr "$tmp/tt/run.h5" averaged_time)" 'BEGIN { exit !(b > a && a > 2.0) }'; then ok; else
+  bad "target: the tighter target averaged $(attr "$tmp/tt/run.h5" averaged_time) tau, the looser $(attr "$tmp/tl/run.h5" averaged_time)"; fi
+expect target_unreachable 1 "$bin" run "$spec" --out "$tmp/tu" "${target[@]}" --target-error omega0=0.01 --max-average-time 4
+contains target_unreachable_says "$tmp/err" "was not reached within protocol.max_average_time"
+[ "$(attr "$tmp/tu/run.h5" met)" = 0 ] && ok || bad "target: the unreachable run's run.h5 does not record met = 0"
+expect target_bad_name 2 "$bin" run "$spec" --out "$tmp/tb" "${target[@]}" --target-error Rc=0.01
+contains target_bad_name_says "$tmp/err" "protocol.target_error: expected"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "analysis/ensemble.hpp"
+#include "analysis/line_fit.hpp"
+#include "analysis/pareto.hpp"
 #include "analysis/onset_fit.hpp"
 #include "analysis/profile_fits.hpp"
 #include "analysis/shear_band_theory.hpp"
@@ -160,6 +162,56 @@ TEST(OnsetFit, RecoversTheOnsetFromExactOffsets) {
   EXPECT_NEAR(f.lambda, 0.35, 1e-6);
   EXPECT_EQ(f.points, H.size());
   EXPECT_FALSE(analysis::fit_onset({0.7, 0.8}, {0.8, 0.7}, {0.01, 0.01}).converged) << "two points fit nothing";
+}
+
+
+// The finite-size line y = a + b x: exact points give the line and, with errors from the weights alone,
+// the textbook errors of a two-point line (x = 0, 1, equal errors e: var(a) = e^2, var(b) = 2 e^2).
+TEST(LineFit, RecoversAnExactLineAndItsTwoPointErrors) {
+  const auto f = analysis::fit_line({0.0, 1.0}, {2.0, 5.0}, {0.1, 0.1});
+  ASSERT_TRUE(f.ok);
+  EXPECT_NEAR(f.a, 2.0, 1e-12);
+  EXPECT_NEAR(f.b, 3.0, 1e-12);
+  EXPECT_NEAR(f.a_err, 0.1, 1e-12);
+  EXPECT_NEAR(f.b_err, 0.1 * std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(std::isnan(f.chi2_per_dof));
+  // Extrapolated to x = 2: a + 2b = 8 with var = var(a) + 4 cov + 4 var(b) = e^2 (1 - 4 + 8) = 5 e^2.
+  EXPECT_NEAR(f.at(2.0), 8.0, 1e-12);
+  EXPECT_NEAR(f.error_at(2.0), 0.1 * std::sqrt(5.0), 1e-12);
+}
+
+// Noisy points scattered as their errors say: the fit's errors cover the truth about as often as they
+// should (68% within 1 sigma, over many draws), and a scatter larger than the errors scales them up.
+TEST(LineFit, ErrorsCoverTheTruthAndGrowWithExcessScatter) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  const std::vector<double> x = {1.0 / 6, 1.0 / 8, 1.0 / 10, 1.0 / 15, 1.0 / 20};
+  int covered = 0;
+  const int trials = 2000;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> y;
+    for (const double xi : x) y.push_back(0.9 - 0.5 * xi + noise(rng));
+    const auto f = analysis::fit_line(x, y, std::vector<double>(x.size(), 0.05));
+    // Scaling by chi2/dof only when above 1 widens the intervals: coverage at least the nominal 68%.
+    covered += std::fabs(f.a - 0.9) <= f.a_err;
+  }
+  const double coverage = static_cast<double>(covered) / trials;
+  EXPECT_GT(coverage, 0.68 - 0.03);  // 3 binomial standard errors below (sd 0.010)
+  EXPECT_LT(coverage, 0.90);
+  const auto wide = analysis::fit_line(x, {0.8, 1.0, 0.8, 1.0, 0.8}, std::vector<double>(5, 0.01));
+  EXPECT_TRUE(wide.scaled);
+  EXPECT_GT(wide.chi2_per_dof, 10.0);
+  EXPECT_FALSE(analysis::fit_line({1.0}, {1.0}, {0.1}).ok);
+  EXPECT_FALSE(analysis::fit_line({1.0, 1.0}, {1.0, 2.0}, {0.1, 0.1}).ok) << "one x: no slope";
+}
+
+TEST(Pareto, KeepsThePointsNoOtherBeatsOnBothCostAndLoss) {
+  //                                0     1     2     3     4     5
+  const std::vector<double> cost = {1.0, 2.0, 3.0, 4.0, 2.0, NAN};
+  const std::vector<double> loss = {0.5, 0.6, 0.2, 0.1, 0.3, 0.0};
+  const auto f = analysis::pareto_front(cost, loss);
+  // 1 is beaten by 4 (same cost, lower loss); 5 has no cost.
+  EXPECT_EQ(f, (std::vector<std::size_t>{0, 4, 2, 3}));
 }
 
 }  // namespace

@@ -63,6 +63,9 @@ void expect_same_config(const CellConfig& a, const CellConfig& b) {
   EXPECT_EQ(a.average_time, b.average_time);
   EXPECT_EQ(a.sample_interval, b.sample_interval);
   EXPECT_EQ(a.blocks, b.blocks);
+  EXPECT_EQ(a.target_observable, b.target_observable);
+  EXPECT_EQ(a.target_error, b.target_error);
+  EXPECT_EQ(a.max_average_time, b.max_average_time);
   EXPECT_EQ(a.bin_dr, b.bin_dr);
   EXPECT_EQ(a.bin_dh, b.bin_dh);
   EXPECT_EQ(a.surface_depth, b.surface_depth);
@@ -557,7 +560,7 @@ TEST(CellSpecResolved, TextHoldsEveryKeyAndNoRelativeLengths) {
   const auto r = parse("[geometry]\nfill_height = \"0.4R_s\"\n");
   EXPECT_FALSE(contains(r.text, "R_s"));
   EXPECT_TRUE(contains(r.text, "fill_height = 4.0\n"));
-  EXPECT_EQ(keys_of(r.text).size(), 45u);  // every key of the table
+  EXPECT_EQ(keys_of(r.text).size(), 47u);  // every key of the table
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -649,6 +652,24 @@ TEST(CellSpecRunId, EveryResultKeyChangesTheId) {
   EXPECT_NE(viscous.run_id, spring.run_id);
   EXPECT_NE(viscous.pack_id, spring.pack_id);
   EXPECT_EQ(parse("", {"contact.tangential=spring"}).run_id, base);
+}
+
+TEST(CellSpec, TargetErrorIsParsedValidatedAndInTheRunIdOnlyWhenSet) {
+  const auto r = parse("[protocol]\ntarget_error = \"R_c=0.005\"\nmax_average_time = 500.0\n");
+  EXPECT_EQ(r.config.target_observable, "R_c_over_Rs");
+  EXPECT_EQ(r.config.target_error, 0.005);
+  EXPECT_EQ(r.config.max_average_time, 500.0);
+  EXPECT_NE(r.run_id, parse("").run_id);
+  EXPECT_EQ(r.pack_id, parse("").pack_id);  // the pack does not depend on how long a run averages
+  EXPECT_EQ(parse("[protocol]\ntarget_error = \"\"\n").run_id, parse("").run_id);
+  for (const char* bad : {"R_c", "Rc=0.1", "R_c=-1", "R_c=0.1x"}) {
+    const std::string e = test::error_of(std::string("[protocol]\ntarget_error = \"") + bad + "\"\n");
+    EXPECT_TRUE(test::starts_with(e, "cell.toml:2:16: ")) << e;
+    EXPECT_TRUE(test::contains(e, "protocol.target_error: expected")) << e;
+  }
+  EXPECT_TRUE(test::contains(test::error_of("[protocol]\nmax_average_time = 100.0\n"), "needs protocol.target_error"));
+  EXPECT_TRUE(test::contains(test::error_of("[protocol]\naverage_time = 50.0\ntarget_error = \"W=0.1\"\nmax_average_time = 10.0\n"),
+                             "below protocol.average_time"));
 }
 
 TEST(CellSpec, TheViscousTangentialLawNeedsDampingAndCheckDtOnlyLiftsTheContactTimeCheck) {

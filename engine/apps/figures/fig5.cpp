@@ -7,9 +7,9 @@
 #include <cstdio>
 
 #include "analysis/ensemble.hpp"
-#include "analysis/onset_fit.hpp"
 #include "apps/figures/builders.hpp"
 #include "apps/json_numbers.hpp"
+#include "apps/pooled_onset.hpp"
 #include "io/text_file.hpp"
 
 namespace dem::app::figures {
@@ -33,25 +33,14 @@ void build_fig5(const FigureContext& ctx) {
   // H* per realisation, from its own offsets a(H) (with its within-run errors), then pooled: the spread
   // of the realisations' H* is its error.
   const std::size_t n = static_cast<std::size_t>(ctx.realisations);
-  std::vector<double> hs(n), hs_err(n), hs_err_fixed(n), lambdas(n), lambda_err(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    std::vector<double> H, a, e, e_fixed;
-    for (const auto& run : ctx.runs) {
-      // Its own measured free surface (the asked H if it has none).
-      const double h_m = number_at(run.ensemble.at("numbers").at("H_measured_over_Rs").at("values"), k);
-      H.push_back(std::isfinite(h_m) ? h_m : run.H_over_Rs);
-      const auto& q = run.ensemble.at("numbers").at("a");
-      a.push_back(number_at(q.at("values"), k));
-      e.push_back(number_at(q.at("errors"), k));
-      e_fixed.push_back(number_at(q.at("errors_fixed"), k));
-    }
-    const auto f = analysis::fit_onset(H, a, e);
-    const auto f_fixed = analysis::fit_onset(H, a, e_fixed);
-    hs[k] = f.converged ? f.h_star : NAN, hs_err[k] = f.converged ? f.h_star_err : NAN;
-    hs_err_fixed[k] = f_fixed.converged ? f_fixed.h_star_err : NAN;
-    lambdas[k] = f.converged ? f.lambda : NAN, lambda_err[k] = f.converged ? f.lambda_err : NAN;
-  }
-  const auto H_star = analysis::pool(hs, hs_err), H_star_fixed = analysis::pool(hs, hs_err_fixed), lambda = analysis::pool(lambdas, lambda_err);
+  std::vector<SweepPoint> sweep;
+  for (const auto& run : ctx.runs) sweep.push_back({&run.ensemble, run.H_over_Rs});
+  const PooledOnset onset = pooled_onset(sweep, n);
+  const auto& H_star = onset.h_star;
+  const auto& H_star_fixed = onset.h_star_fixed;
+  const auto& lambda = onset.lambda;
+  const auto& hs = onset.values;
+  const auto& hs_err = onset.errors;
   nlohmann::json fit = {{"model", "a = min(1, exp(-(H - H*)/lambda)), fitted per realisation"}, {"realisations", n},
                         {"H_star_n", H_star.n}, {"H_star_sem", finite_or_null(H_star.sem)}, {"H_star_sd", finite_or_null(H_star.sd)},
                         {"H_star_within", finite_or_null(H_star.within)}, {"H_star_within_fixed", finite_or_null(H_star_fixed.within)},

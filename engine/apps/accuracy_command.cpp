@@ -1,0 +1,521 @@
+// `shear3d accuracy RESULTS/plan.json`: the accuracy-cost study's outputs from its rows' pooled ensembles
+// and run files. Nothing is timed here: a row's cost is what its runs recorded (run.h5: cpu_s, wall_s,
+// particle-steps; /settle: its packs' settling), so it is the cost of exactly the runs behind it.
+//   accuracy.json   one row per (knob, value): cost, status (a run that went unstable is reported with
+//                   the guard's diagnosis, never as a number), and per observable the ensemble mean,
+//                   standard error, n and the deviation from the knob's reference with the combined error;
+//                   the finite-size extrapolations, the claims, the Pareto fronts
+//   ACCURACY.md     the same as tables
+//   accuracy.png/.pdf  per observable |deviation| against CPU time (log-log), one symbol per knob, the front
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "analysis/line_fit.hpp"
+#include "analysis/pareto.hpp"
+#include "apps/batch.hpp"
+#include "apps/cost_estimate.hpp"
+#include "apps/json_numbers.hpp"
+#include "apps/pooled_onset.hpp"
+#include "core/error.hpp"
+#include "core/revision.hpp"
+#include "io/gnuplot.hpp"
+#include "io/pdf_info.hpp"
+#include "io/png_text.hpp"
+#include "io/run_file.hpp"
+#include "io/text_file.hpp"
+
+namespace dem::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What one run cost and how it ended.
+struct RunRecord {
+  bool done = false;
+  std::string failure;     // run.failed.txt, or its pack's failure ("" if none)
+  double cpu_s = NAN, wall_s = NAN, particle_steps = NAN;
+  bool estimated = false;  // resumed or without cpu_s: the cost from its particle-steps and measured rate
+  std::string pack_id;
+  double pack_cpu_s = NAN;
+};
+
+std::string first_line(const std::string& s) {
+  const auto end = s.find('\n');
+  return end == std::string::npos ? s : s.substr(0, end);
+}
+
+RunRecord read_record(const nlohmann::json& run) {
+  RunRecord r;
+  const fs::path dir = run.at("dir").get<std::string>();
+  r.pack_id = run.value("pack_id", "");
+  if (fs::exists(dir / "run.h5")) {
+    const io::RunFileData d = io::read_run_file(dir / "run.h5");
+    const auto cfg = nlohmann::json::parse(d.config_json);
+    const double dt = cfg.at("dt").get<double>();
+    const double steps = std::round(cfg.at("transient_time").get<double>() / dt) + std::round(cfg.at("average_time").get<double>() / dt);
+    r.particle_steps = steps * static_cast<double>(d.packing.mobile + d.packing.frozen);
+    r.done = true;
+    if (d.resumed_from_step >= 0 || !std::isfinite(d.cpu_s)) {
+      r.estimated = true;
+      r.wall_s = r.cpu_s = d.particle_steps_per_s > 0 ? r.particle_steps / d.particle_steps_per_s : NAN;
+    } else {
+      r.wall_s = d.wall_s, r.cpu_s = d.cpu_s;
+    }
+    r.pack_cpu_s = d.settle_cpu_s;
+  } else if (fs::exists(dir / "run.failed.txt")) {
+    r.failure = first_line(io::read_text(dir / "run.failed.txt"));
+  } else if (const std::string pack = run.value("pack", ""); !pack.empty() && fs::exists(pack + ".failed.txt")) {
+    r.failure = "settling its pack: " + first_line(io::read_text(pack + ".failed.txt"));
+  }
+  return r;
+}
+
+struct Value {
+  double mean = NAN, sem = NAN, within = NAN;
+  double n = 0;
+  std::vector<std::string> runs;  // the run ids behind it (for nested comparisons)
+  double sd = NAN;
+};
+
+// The observable of a row from its ensembles (the one at the observable's height, or H* over its sweep).
+Value observable_of(const nlohmann::json& row, const nlohmann::json& obs, const fs::path& R, const nlohmann::json& heights) {
+  Value v;
+  auto ensemble_path = [&](const std::string& label) { return R / "ensemble" / (label + ".json"); };
+  if (obs.at("sweep").get<bool>()) {
+    if (!row.at("sweep").get<bool>()) return v;
+    std::vector<nlohmann::json> docs;
+    for (const auto& e : row.at("ensembles")) {
+      const fs::path p = ensemble_path(e.at("label").get<std::string>());
+      if (!fs::exists(p)) return v;  // the whole sweep, or no H*
+      docs.push_back(nlohmann::json::parse(io::read_text(p)));
+    }
+    std::vector<SweepPoint> sweep;
+    std::size_t k = 0;
+    for (const auto& e : row.at("ensembles")) sweep.push_back({&docs[k++], e.at("H_over_Rs").get<double>()});
+    const auto onset = pooled_onset(sweep, static_cast<std::size_t>(row.at("realisations").get<int>()));
+    v.mean = onset.h_star.mean, v.sem = onset.h_star.sem, v.within = onset.h_star.within, v.n = static_cast<double>(onset.h_star.n);
+    v.sd = onset.h_star.sd;
+    for (const auto& e : row.at("ensembles"))
+      for (const auto& h : heights)
+        if (h.at("label") == e.at("label"))
+          for (const auto& id : h.at("runs")) v.runs.push_back(id.get<std::string>());
+    return v;
+  }
+  const double want = obs.at("H_over_Rs").get<double>();
+  for (const auto& e : row.at("ensembles")) {
+    if (std::fabs(e.at("H_over_Rs").get<double>() - want) > 1e-9) continue;
+    const std::string label = e.at("label").get<std::string>();
+    const fs::path p = ensemble_path(label);
+    if (!fs::exists(p)) return v;
+    const auto j = nlohmann::json::parse(io::read_text(p));
+    const std::string name = obs.at("name").get<std::string>();
+    if (!j.at("numbers").contains(name))
+      throw InputError(obs.value("where", std::string("accuracy spec")) + ": '" + name + "' is no pooled number of the ensembles (" +
+                       [&] {
+                         std::string names;
+                         for (const auto& [k, _] : j.at("numbers").items()) names += (names.empty() ? "" : ", ") + k;
+                         return names + ", or H_star_over_Rs)";
+                       }());
+    const auto& q = j.at("numbers").at(name);
+    v.mean = number_or_nan(q.at("mean")), v.sem = number_or_nan(q.at("sem")), v.within = number_or_nan(q.at("within"));
+    v.sd = number_or_nan(q.at("sd"));
+    v.n = number_or_nan(q.at("n"));
+    for (const auto& id : j.at("runs")) v.runs.push_back(id.at("id").get<std::string>());
+    return v;
+  }
+  return v;
+}
+
+// The deviation of `v` from the reference and its error. Independent realisations: the errors add in
+// quadrature. The same runs: exactly 0. A row whose runs are the reference's first n (the realisations
+// knob): var(mean_n - mean_N) = s^2 (1/n - 1/N), with the reference's spread s.
+std::pair<double, double> deviation(const Value& v, const Value& ref) {
+  if (!std::isfinite(v.mean) || !std::isfinite(ref.mean)) return {NAN, NAN};
+  const double dev = v.mean - ref.mean;
+  if (v.runs == ref.runs) return {0.0, 0.0};
+  const bool nested = !v.runs.empty() && v.runs.size() < ref.runs.size() && std::equal(v.runs.begin(), v.runs.end(), ref.runs.begin());
+  if (nested && std::isfinite(ref.sd)) return {dev, ref.sd * std::sqrt(1.0 / v.n - 1.0 / ref.n)};
+  return {dev, std::hypot(v.sem, ref.sem)};
+}
+
+std::string pm(double x, double e, int digits = 3) {
+  if (!std::isfinite(x)) return "—";
+  // "± ?": no error (one realisation with a value: no spread)
+  return std::isfinite(e) ? fmt::format("{:.{}f} ± {:.{}f}", x, digits, e, digits) : fmt::format("{:.{}f} ± ?", x, digits);
+}
+
+std::string escape_gnuplot(const std::string& s) {
+  std::string out;
+  for (const char c : s) out += c == '\'' ? std::string("''") : c == '_' ? std::string("\\\\_") : std::string(1, c);
+  return out;
+}
+
+// Display names of the observables (gnuplot enhanced text and Markdown).
+std::pair<std::string, std::string> display(const std::string& name) {
+  static const std::map<std::string, std::pair<std::string, std::string>> names = {
+      {"R_c_over_Rs", {"R_c / R_s", "R_c/R_s"}},          {"W_over_Rs", {"W / R_s", "W/R_s"}},
+      {"omega0_over_Omega", {"{/Symbol w}_0 / {/Symbol W}", "ω₀/Ω"}}, {"a", {"a", "a"}},
+      {"sigma_over_Rs", {"{/Symbol s} / R_s", "σ/R_s"}},   {"H_star_over_Rs", {"H* / R_s", "H*/R_s"}},
+      {"amplitude", {"A", "A"}},                          {"R_c_max_shear_over_Rs", {"R_c (max shear) / R_s", "R_c(max shear)/R_s"}},
+      {"H_measured_over_Rs", {"H_m / R_s", "H_m/R_s"}}};
+  const auto it = names.find(name);
+  return it == names.end() ? std::pair{escape_gnuplot(name), name} : it->second;
+}
+
+}  // namespace
+
+int accuracy_command(const std::string& plan_path) {
+  const auto plan = nlohmann::json::parse(io::read_text(plan_path));
+  if (plan.value("kind", "") != "accuracy") throw InputError(plan_path + ": not the plan of an accuracy study (shear3d plan --study ...)");
+  const fs::path R = fs::path(plan_path).parent_path();
+  const auto& observables = plan.at("observables");
+  const auto& heights = plan.at("heights");
+
+  std::map<std::string, RunRecord> records;
+  for (const auto& run : plan.at("runs")) records[run.at("id").get<std::string>()] = read_record(run);
+
+  // Per row: status, cost, the observables.
+  struct Row {
+    const nlohmann::json* knob;
+    const nlohmann::json* spec;
+    std::string status, diagnosis;
+    double cpu_s = 0, wall_s = 0, pack_cpu_s = 0, particle_steps = 0;
+    bool estimated = false, pack_cost_known = true;
+    std::size_t runs = 0, done = 0;
+    std::vector<Value> values;
+  };
+  std::vector<Row> rows;
+  for (const auto& knob : plan.at("knobs"))
+    for (const auto& rs : knob.at("rows")) {
+      Row row{&knob, &rs, "ok", "", 0, 0, 0, 0, false, true, 0, 0, {}};
+      std::set<std::string> packs;
+      for (const auto& id : rs.at("runs")) {
+        const RunRecord& r = records.at(id.get<std::string>());
+        ++row.runs;
+        if (r.done) {
+          ++row.done;
+          row.cpu_s += r.cpu_s, row.wall_s += r.wall_s, row.particle_steps += r.particle_steps;
+          row.estimated |= r.estimated;
+          if (!r.pack_id.empty() && packs.insert(r.pack_id).second) {
+            if (std::isfinite(r.pack_cpu_s)) row.pack_cpu_s += r.pack_cpu_s;
+            else row.pack_cost_known = false;
+          }
+        } else if (!r.failure.empty()) {
+          row.status = "unstable";
+          if (row.diagnosis.empty()) row.diagnosis = r.failure;
+        } else if (row.status == "ok") {
+          row.status = "incomplete";
+        }
+      }
+      for (const auto& o : observables) row.values.push_back(row.status == "ok" ? observable_of(rs, o, R, heights) : Value{});
+      rows.push_back(std::move(row));
+    }
+
+  // Deviations from each knob's reference row.
+  const std::size_t nobs = observables.size();
+  auto reference_of = [&](const Row& r) -> const Row* {
+    for (const auto& o : rows)
+      if (o.knob == r.knob && o.spec->at("reference").get<bool>()) return &o;
+    return nullptr;
+  };
+  nlohmann::json out_rows = nlohmann::json::array();
+  std::vector<std::vector<double>> dev(rows.size(), std::vector<double>(nobs, NAN)), err = dev;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    const Row* ref = reference_of(r);
+    const double reals = r.spec->at("realisations").get<int>();
+    nlohmann::json j = {{"knob", r.knob->at("name")}, {"knob_title", r.knob->at("title")}, {"value", r.spec->at("label")},
+                        {"overrides", r.spec->at("overrides")}, {"preset", r.spec->at("preset")}, {"reference", r.spec->at("reference")},
+                        {"realisations", reals}, {"split_radius", r.spec->at("split_radius")}, {"runs", r.runs}, {"runs_done", r.done},
+                        {"status", r.status}, {"diagnosis", r.diagnosis.empty() ? nlohmann::json() : nlohmann::json(r.diagnosis)}};
+    const bool ok = r.status == "ok";
+    j["cpu_s"] = ok ? finite_or_null(r.cpu_s) : nlohmann::json();
+    j["wall_s"] = ok ? finite_or_null(r.wall_s) : nlohmann::json();
+    j["cpu_s_per_realisation"] = ok ? finite_or_null(r.cpu_s / reals) : nlohmann::json();
+    j["wall_s_per_realisation"] = ok ? finite_or_null(r.wall_s / reals) : nlohmann::json();
+    j["pack_cpu_s"] = ok && r.pack_cost_known ? finite_or_null(r.pack_cpu_s) : nlohmann::json();
+    j["particle_steps"] = ok ? finite_or_null(r.particle_steps) : nlohmann::json();
+    j["cost_estimated_from_rate"] = r.estimated;
+    j["observables"] = nlohmann::json::object();
+    for (std::size_t q = 0; q < nobs; ++q) {
+      const Value& v = r.values[q];
+      nlohmann::json o = {{"mean", finite_or_null(v.mean)}, {"sem", finite_or_null(v.sem)}, {"n", v.n}, {"within", finite_or_null(v.within)}};
+      if (ref && ok && ref->status == "ok") {
+        const auto [d, e] = deviation(v, ref->values[q]);
+        dev[i][q] = d, err[i][q] = e;
+        o["deviation"] = finite_or_null(d);
+        o["deviation_err"] = finite_or_null(e);
+      } else {
+        o["deviation"] = nullptr, o["deviation_err"] = nullptr;
+      }
+      j["observables"][observables[q].at("name").get<std::string>()] = o;
+    }
+    out_rows.push_back(j);
+  }
+
+  // The front per observable, on the cost of a row and the worst deviation its 1-sigma error allows
+  // (|deviation| + error: a row that agrees with the reference by luck does not dominate).
+  nlohmann::json fronts = nlohmann::json::object();
+  for (std::size_t q = 0; q < nobs; ++q) {
+    std::vector<double> cost, loss;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const bool ref = rows[i].spec->at("reference").get<bool>();
+      cost.push_back(rows[i].status == "ok" && std::isfinite(dev[i][q]) && std::isfinite(err[i][q]) && !ref ? rows[i].cpu_s : NAN);
+      loss.push_back(std::fabs(dev[i][q]) + err[i][q]);
+    }
+    nlohmann::json f = nlohmann::json::array();
+    for (const std::size_t i : analysis::pareto_front(cost, loss)) {
+      f.push_back(i);
+      out_rows[i]["observables"][observables[q].at("name").get<std::string>()]["on_front"] = true;
+    }
+    fronts[observables[q].at("name").get<std::string>()] = f;
+  }
+
+  // Finite size: a + b/R_s over a knob's rows, at its extrapolate_to.
+  nlohmann::json finite = nlohmann::json::array();
+  for (const auto& knob : plan.at("knobs")) {
+    if (!knob.at("extrapolate_to").is_number()) continue;
+    const double to = knob.at("extrapolate_to").get<double>();
+    nlohmann::json fk = {{"knob", knob.at("name")}, {"model", "y = a + b / R_s, weighted by the rows' standard errors"},
+                         {"extrapolate_to_Rs", to}, {"observables", nlohmann::json::object()}};
+    for (std::size_t q = 0; q < nobs; ++q) {
+      std::vector<double> x, y, e;
+      for (const auto& r : rows)
+        if (r.knob == &knob && r.status == "ok") {
+          x.push_back(1.0 / r.spec->at("split_radius").get<double>());
+          y.push_back(r.values[q].mean), e.push_back(r.values[q].sem);
+        }
+      const auto fit = analysis::fit_line(x, y, e);
+      fk["observables"][observables[q].at("name").get<std::string>()] =
+          fit.ok ? nlohmann::json{{"a", fit.a}, {"a_err", fit.a_err}, {"b", fit.b}, {"b_err", fit.b_err}, {"points", fit.points},
+                                  {"chi2_per_dof", finite_or_null(fit.chi2_per_dof)}, {"errors_scaled", fit.scaled},
+                                  {"value", fit.at(1.0 / to)}, {"value_err", fit.error_at(1.0 / to)}}
+                 : nlohmann::json{{"points", fit.points}, {"value", nullptr}};
+    }
+    finite.push_back(fk);
+  }
+
+  // Claims: every observable of every row within the tolerance of the reference, or within 2 sigma.
+  nlohmann::json claims = nlohmann::json::array();
+  for (const auto& knob : plan.at("knobs")) {
+    if (knob.at("claim").get<std::string>().empty()) continue;
+    const double tol = knob.at("claim_tolerance").get<double>();
+    bool holds = true, judged = true;
+    std::string detail;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].knob != &knob || rows[i].spec->at("reference").get<bool>()) continue;
+      if (rows[i].status != "ok") {
+        judged = false;
+        detail += fmt::format("{}: {}; ", rows[i].spec->at("label").get<std::string>(), rows[i].status);
+        continue;
+      }
+      const Row* ref = reference_of(rows[i]);
+      for (std::size_t q = 0; q < nobs; ++q) {
+        const double r = ref->values[q].mean, d = dev[i][q], e = err[i][q];
+        if (!std::isfinite(d)) {
+          if (std::isfinite(r)) holds = false, detail += fmt::format("{} {}: none; ", rows[i].spec->at("label").get<std::string>(),
+                                                                    display(observables[q].at("name")).second);
+          continue;
+        }
+        const bool within = std::fabs(d) <= tol * std::fabs(r) || std::fabs(d) <= 2.0 * e;
+        if (!within) {
+          holds = false;
+          detail += fmt::format("{} {}: {:+.3f} ± {:.3f} ({:+.0f}%); ", rows[i].spec->at("label").get<std::string>(),
+                                display(observables[q].at("name")).second, d, e, 100.0 * d / r);
+        }
+      }
+    }
+    claims.push_back({{"knob", knob.at("name")}, {"claim", knob.at("claim")}, {"tolerance", tol},
+                      {"test", fmt::format("every observable of every row within {:.0f}% of the reference value, or within two combined "
+                                           "standard errors", 100.0 * tol)},
+                      {"verdict", !judged ? "not judged (rows missing)" : holds ? "holds" : "fails"}, {"detail", detail}});
+  }
+
+  // The presets the plot marks: measured rates turn their particle-steps into CPU time.
+  std::vector<double> rates;
+  for (const auto& r : rows)
+    if (r.status == "ok" && r.cpu_s > 0) rates.push_back(r.particle_steps / r.cpu_s);
+  std::sort(rates.begin(), rates.end());
+  const double rate = rates.empty() ? NAN : rates[rates.size() / 2];
+  nlohmann::json marks = nlohmann::json::array();
+  for (const auto& m : plan.at("preset_marks"))
+    marks.push_back({{"name", m.at("name")}, {"realisations", m.at("realisations")}, {"split_radius", m.at("split_radius")},
+                     {"estimated_cpu_s", finite_or_null(m.at("estimated_particle_steps").get<double>() / rate)}});
+
+  std::size_t complete = 0, unstable = 0;
+  for (const auto& r : rows) complete += r.status == "ok", unstable += r.status == "unstable";
+  nlohmann::json out = {{"title", plan.at("title")}, {"spec", plan.at("spec")}, {"base", plan.at("base")},
+                        {"code_revision", code_revision()}, {"observables", observables},
+                        {"reference", "each knob's rows are judged against its own reference row (the most careful value affordable "
+                                      "here), all other knobs at the base preset"},
+                        {"median_particle_steps_per_cpu_s", finite_or_null(rate)}, {"rows", out_rows}, {"fronts", fronts},
+                        {"front_loss", "|deviation| + its error"}, {"finite_size", finite}, {"claims", claims}, {"presets", marks}};
+  io::write_text_atomically(R / "accuracy.json", out.dump(1) + "\n");
+
+  // ACCURACY.md
+  std::string md = fmt::format("# {}\n\nGenerated by `shear3d accuracy` ({}) from `{}` (base preset `{}`); every number is the mean "
+                               "over a row's realisations ± its standard error (their spread), Δ its deviation from the knob's "
+                               "reference row (⋆) ± the combined error. CPU time: the row's runs as recorded in their run.h5 "
+                               "(packs' settling apart).\n\n",
+                               plan.at("title").get<std::string>(), code_revision(), plan.at("spec").get<std::string>(),
+                               plan.at("base").get<std::string>());
+  md += "| knob | value | n | CPU min | ";
+  for (const auto& o : observables) md += display(o.at("name")).second + " (Δ) | ";
+  md += "\n|---|---|---|---|";
+  for (std::size_t q = 0; q < nobs; ++q) md += "---|";
+  md += "\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    md += fmt::format("| {} | {}{} | {} | {} | ", r.knob->at("name").get<std::string>(), r.spec->at("label").get<std::string>(),
+                      r.spec->at("reference").get<bool>() ? " ⋆" : "", r.spec->at("realisations").get<int>(),
+                      r.status == "ok" ? fmt::format("{:.3g}{}", r.cpu_s / 60.0, r.estimated ? "~" : "") : r.status);
+    for (std::size_t q = 0; q < nobs; ++q) {
+      const Value& v = r.values[q];
+      if (r.status != "ok") md += "— | ";
+      else if (!std::isfinite(v.mean)) md += "— | ";
+      else if (r.spec->at("reference").get<bool>()) md += pm(v.mean, v.sem) + " | ";
+      else md += pm(v.mean, v.sem) + " (" + (std::isfinite(dev[i][q]) ? (dev[i][q] >= 0 ? "+" : "") + pm(dev[i][q], err[i][q]) : "—") + ") | ";
+    }
+    md += "\n";
+  }
+  md += "\n`~`: a resumed run's cost, from its particle-steps at its measured rate. `—`: no value (no sweep for H*, or a fit that failed). "
+        "`± ?`: no error (a single realisation with a value).\n";
+  std::string failures;
+  for (const auto& r : rows)
+    if (r.status != "ok")
+      failures += fmt::format("- {} = {}: **{}**{}\n", r.knob->at("name").get<std::string>(), r.spec->at("label").get<std::string>(), r.status,
+                              r.diagnosis.empty() ? " (runs still to make: repeat `make accuracy` to resume)" : ": " + r.diagnosis);
+  if (!failures.empty()) md += "\n## Rows without numbers\n\n" + failures;
+  if (!finite.empty()) {
+    md += "\n## Finite size\n\n";
+    for (const auto& fk : finite) {
+      md += fmt::format("Knob `{}`: {}; extrapolated to R_s = {:g} d.\n\n| observable | a (R_s → ∞) | b | points | χ²/dof | at R_s = {:g} d |\n|---|---|---|---|---|---|\n",
+                        fk.at("knob").get<std::string>(), fk.at("model").get<std::string>(), fk.at("extrapolate_to_Rs").get<double>(),
+                        fk.at("extrapolate_to_Rs").get<double>());
+      for (const auto& o : observables) {
+        const std::string name = o.at("name").get<std::string>();
+        const auto& f = fk.at("observables").at(name);
+        if (!f.at("value").is_number()) {
+          md += fmt::format("| {} | — | — | {} | — | — |\n", display(name).second, f.at("points").get<int>());
+          continue;
+        }
+        md += fmt::format("| {} | {} | {} | {} | {} | **{}** |\n", display(name).second, pm(f.at("a"), f.at("a_err")), pm(f.at("b"), f.at("b_err")),
+                          f.at("points").get<int>(), f.at("chi2_per_dof").is_number() ? fmt::format("{:.2f}{}", f.at("chi2_per_dof").get<double>(), f.at("errors_scaled").get<bool>() ? " (errors scaled)" : "") : "— (2 points)",
+                          pm(f.at("value"), f.at("value_err")));
+      }
+      md += "\nThe paper (R_s = 29.2 d): H* = 0.60 ± 0.02 R_s, σ = 0.18 R_s.\n\n";
+    }
+  }
+  if (!claims.empty()) {
+    md += "\n## Claims\n\n| claim | test | verdict | detail |\n|---|---|---|---|\n";
+    for (const auto& c : claims)
+      md += fmt::format("| {} | {} | **{}** | {} |\n", c.at("claim").get<std::string>(), c.at("test").get<std::string>(),
+                        c.at("verdict").get<std::string>(), c.at("detail").get<std::string>().empty() ? "—" : c.at("detail").get<std::string>());
+  }
+  md += "\n## Pareto fronts\n\nPer observable, the rows no other row beats on both CPU time and |Δ| + error (references excluded):\n\n";
+  for (std::size_t q = 0; q < nobs; ++q) {
+    md += "- " + display(observables[q].at("name")).second + ":";
+    for (const auto& i : fronts[observables[q].at("name").get<std::string>()]) {
+      const Row& r = rows[i.get<std::size_t>()];
+      md += fmt::format(" {} = {} ({:.3g} min, |Δ| + err {:.3f});", r.knob->at("name").get<std::string>(), r.spec->at("label").get<std::string>(),
+                        r.cpu_s / 60.0, std::fabs(dev[i.get<std::size_t>()][q]) + err[i.get<std::size_t>()][q]);
+    }
+    md += "\n";
+  }
+  md += "\n## Presets\n\nTheir CPU time for these observables (their own realisations), from their particle-steps at the rows' median rate "
+        "of " + (std::isfinite(rate) ? fmt::format("{:.3g}", rate) : std::string("?")) + " particle-steps per CPU second:\n\n";
+  for (const auto& m : marks)
+    md += fmt::format("- {}: R_s = {:g} d, {} realisations, ~{:.0f} CPU min\n", m.at("name").get<std::string>(), m.at("split_radius").get<double>(),
+                      m.at("realisations").get<int>(), number_or_nan(m.at("estimated_cpu_s")) / 60.0);
+  io::write_text_atomically(R / "ACCURACY.md", md);
+
+  // The plot: one panel per observable, |deviation| against CPU time, log-log.
+  const std::vector<std::string> colours = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666",
+                                            "#1f78b4", "#b2182b", "#000000"};
+  std::string data;  // one block per (observable, knob): cpu_min |dev| err; blocks separated for `index`
+  std::vector<std::vector<int>> block(nobs);
+  int nblock = 0;
+  std::vector<std::string> knob_names;
+  for (const auto& k : plan.at("knobs")) knob_names.push_back(k.at("name").get<std::string>());
+  std::vector<double> ymin(nobs, INFINITY), ymax(nobs, 0.0);
+  double xmin = INFINITY, xmax = 0;
+  for (std::size_t q = 0; q < nobs; ++q) {
+    for (std::size_t k = 0; k < knob_names.size(); ++k) {
+      data += fmt::format("# {} {}\n", observables[q].at("name").get<std::string>(), knob_names[k]);
+      int points = 0;
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (rows[i].knob->at("name") != knob_names[k] || !std::isfinite(dev[i][q]) || rows[i].spec->at("reference").get<bool>()) continue;
+        const double x = rows[i].cpu_s / 60.0, y = std::fabs(dev[i][q]);
+        if (!(y > 0) || !(x > 0)) continue;
+        data += fmt::format("{} {} {}\n", x, y, err[i][q]);
+        ymin[q] = std::min(ymin[q], y), ymax[q] = std::max(ymax[q], y + (std::isfinite(err[i][q]) ? err[i][q] : 0.0));
+        xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+        ++points;
+      }
+      if (points == 0) data += "nan nan nan\n";
+      data += "\n\n";
+      block[q].push_back(nblock++);
+    }
+    data += fmt::format("# front {}\n", observables[q].at("name").get<std::string>());
+    for (const auto& i : fronts[observables[q].at("name").get<std::string>()]) {
+      const std::size_t r = i.get<std::size_t>();
+      data += fmt::format("{} {}\n", rows[r].cpu_s / 60.0, std::fabs(dev[r][q]) + err[r][q]);
+    }
+    if (fronts[observables[q].at("name").get<std::string>()].empty()) data += "nan nan\n";
+    data += "\n\n";
+    ++nblock;
+  }
+  for (const auto& m : marks)
+    if (m.at("estimated_cpu_s").is_number()) xmin = std::min(xmin, m.at("estimated_cpu_s").get<double>() / 60.0),
+                                             xmax = std::max(xmax, m.at("estimated_cpu_s").get<double>() / 60.0);
+  if (!std::isfinite(xmin)) xmin = 0.1, xmax = 10;
+  const fs::path dat = R / "accuracy.dat";
+  io::write_text_atomically(dat, data);
+  const int cols = nobs > 4 ? 3 : 2, lines = static_cast<int>((nobs + cols - 1) / cols);
+  std::string gp = fmt::format("set multiplot layout {},{} margins 0.06,0.98,0.07,0.86 spacing 0.07,0.11 title '{}: |deviation from "
+                               "the knob''s reference| against CPU time (base preset {}; error bars: combined standard errors; black: "
+                               "Pareto front of |dev| + err; dotted: presets)' font ',16'\n"
+                               "set logscale xy\nset grid lc rgb '#dddddd'\nset xrange [{}:{}]\nset format y '10^{{%L}}'\n"
+                               "set xlabel 'CPU time of the row (core-minutes)'\n"
+                               "set key horizontal maxrows 1 at screen 0.5, screen 0.925 center font ',13' samplen 1.5 width 1\n",
+                               lines, cols, escape_gnuplot(plan.at("title").get<std::string>()), escape_gnuplot(plan.at("base").get<std::string>()),
+                               xmin / 1.5, xmax * 1.5);
+  for (std::size_t q = 0; q < nobs; ++q) {
+    gp += fmt::format("set ylabel '|{{/Symbol D}} {}|'\nunset arrow\nunset label\n", display(observables[q].at("name")).first);
+    if (std::isfinite(ymin[q])) gp += fmt::format("set yrange [{}:{}]\n", ymin[q] / 3.0, ymax[q] * 2.0);
+    else gp += "set yrange [1e-3:1]\nset label 'no deviation measured' at graph 0.5, graph 0.5 center\n";
+    int mi = 0;
+    for (const auto& m : marks) {
+      if (!m.at("estimated_cpu_s").is_number()) continue;
+      const double x = m.at("estimated_cpu_s").get<double>() / 60.0;
+      gp += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead dt 3 lc rgb '#888888'\nset label '{1}' at {0},graph {2} rotate by 90 right font ',10' tc rgb '#555555'\n",
+                        x, escape_gnuplot(m.at("name").get<std::string>()), 0.97 - 0.25 * (mi++ % 2));
+    }
+    gp += "plot ";
+    for (std::size_t k = 0; k < knob_names.size(); ++k)
+      gp += fmt::format("'{}' index {} using 1:2:3 with yerrorbars pt {} ps 1.1 lc rgb '{}' title '{}', ", dat.string(), block[q][k],
+                        static_cast<int>(k % 13) + 1, colours[k % colours.size()], q == 0 ? escape_gnuplot(knob_names[k]) : "");
+    gp += fmt::format("'{}' index {} using 1:2 with lines lw 1.5 lc rgb 'black' title '{}'\n", dat.string(), block[q].back() + 1,
+                      q == 0 ? "front" : "");
+  }
+  gp += "unset multiplot\n";
+  const fs::path png = R / "accuracy.png", pdf = R / "accuracy.pdf";
+  io::run_gnuplot(R / "accuracy.gp", gp,
+                  {{"pngcairo size 2000,1200 font 'Helvetica,16' linewidth 1.5", png}, {"pdfcairo size 12in,7.2in font 'Helvetica,10'", pdf}});
+  io::add_png_text(png, {{"Title", plan.at("title").get<std::string>()}, {"Software", std::string("shear3d ") + code_revision()},
+                         {"Source", plan.at("spec").get<std::string>()}});
+  io::set_pdf_info(pdf, {{"Title", plan.at("title").get<std::string>()}, {"Creator", std::string("shear3d ") + code_revision()},
+                         {"Subject", plan.at("spec").get<std::string>()}, {"Author", "shear3d"}});
+  fmt::print("accuracy: {} rows ({} with numbers, {} unstable, {} incomplete) -> {}\n", rows.size(), complete, unstable,
+             rows.size() - complete - unstable, (R / "ACCURACY.md").string());
+  return static_cast<int>(rows.size() - complete - unstable == 0 ? ExitCode::ok : ExitCode::failure);
+}
+
+}  // namespace dem::app
