@@ -78,11 +78,17 @@ RunRecord read_record(const nlohmann::json& run) {
 }
 
 struct Value {
-  double mean = NAN, sem = NAN, within = NAN;
+  // sem: the realisations' spread, sd/sqrt(n); error: the one used, sem floored at within/sqrt(n) (two
+  // realisations can agree by chance far better than their own time noise allows; NaN with n < 2).
+  double mean = NAN, sem = NAN, within = NAN, error = NAN;
   double n = 0;
   std::vector<std::string> runs;  // the run ids behind it (for nested comparisons)
   double sd = NAN;
 };
+
+void set_error(Value& v) {
+  v.error = v.n >= 2 && std::isfinite(v.sem) ? std::max(v.sem, std::isfinite(v.within) ? v.within / std::sqrt(v.n) : 0.0) : NAN;
+}
 
 // The observable of a row from its ensembles (the one at the observable's height, or H* over its sweep).
 Value observable_of(const nlohmann::json& row, const nlohmann::json& obs, const fs::path& R, const nlohmann::json& heights) {
@@ -102,6 +108,7 @@ Value observable_of(const nlohmann::json& row, const nlohmann::json& obs, const 
     const auto onset = pooled_onset(sweep, static_cast<std::size_t>(row.at("realisations").get<int>()));
     v.mean = onset.h_star.mean, v.sem = onset.h_star.sem, v.within = onset.h_star.within, v.n = static_cast<double>(onset.h_star.n);
     v.sd = onset.h_star.sd;
+    set_error(v);
     for (const auto& e : row.at("ensembles"))
       for (const auto& h : heights)
         if (h.at("label") == e.at("label"))
@@ -127,11 +134,13 @@ Value observable_of(const nlohmann::json& row, const nlohmann::json& obs, const 
     v.mean = number_or_nan(q.at("mean")), v.sem = number_or_nan(q.at("sem")), v.within = number_or_nan(q.at("within"));
     v.sd = number_or_nan(q.at("sd"));
     v.n = number_or_nan(q.at("n"));
+    set_error(v);
     for (const auto& id : j.at("runs")) v.runs.push_back(id.at("id").get<std::string>());
     return v;
   }
   return v;
 }
+
 
 // The deviation of `v` from the reference and its error. Independent realisations: the errors add in
 // quadrature. The same runs: exactly 0. A row whose runs are the reference's first n (the realisations
@@ -141,8 +150,11 @@ std::pair<double, double> deviation(const Value& v, const Value& ref) {
   const double dev = v.mean - ref.mean;
   if (v.runs == ref.runs) return {0.0, 0.0};
   const bool nested = !v.runs.empty() && v.runs.size() < ref.runs.size() && std::equal(v.runs.begin(), v.runs.end(), ref.runs.begin());
-  if (nested && std::isfinite(ref.sd)) return {dev, ref.sd * std::sqrt(1.0 / v.n - 1.0 / ref.n)};
-  return {dev, std::hypot(v.sem, ref.sem)};
+  if (nested && std::isfinite(ref.sd)) {
+    const double floor = std::isfinite(ref.within) ? ref.within : 0.0;
+    return {dev, std::max(ref.sd, floor) * std::sqrt(1.0 / v.n - 1.0 / ref.n)};
+  }
+  return {dev, std::hypot(v.error, ref.error)};
 }
 
 std::string pm(double x, double e, int digits = 3) {
@@ -246,7 +258,8 @@ int accuracy_command(const std::string& plan_path) {
     j["observables"] = nlohmann::json::object();
     for (std::size_t q = 0; q < nobs; ++q) {
       const Value& v = r.values[q];
-      nlohmann::json o = {{"mean", finite_or_null(v.mean)}, {"sem", finite_or_null(v.sem)}, {"n", v.n}, {"within", finite_or_null(v.within)}};
+      nlohmann::json o = {{"mean", finite_or_null(v.mean)}, {"sem", finite_or_null(v.sem)}, {"error", finite_or_null(v.error)},
+                          {"n", v.n}, {"within", finite_or_null(v.within)}};
       if (ref && ok && ref->status == "ok") {
         const auto [d, e] = deviation(v, ref->values[q]);
         dev[i][q] = d, err[i][q] = e;
@@ -290,7 +303,7 @@ int accuracy_command(const std::string& plan_path) {
       for (const auto& r : rows)
         if (r.knob == &knob && r.status == "ok") {
           x.push_back(1.0 / r.spec->at("split_radius").get<double>());
-          y.push_back(r.values[q].mean), e.push_back(r.values[q].sem);
+          y.push_back(r.values[q].mean), e.push_back(r.values[q].error);
         }
       const auto fit = analysis::fit_line(x, y, e);
       fk["observables"][observables[q].at("name").get<std::string>()] =
@@ -307,7 +320,7 @@ int accuracy_command(const std::string& plan_path) {
   for (const auto& knob : plan.at("knobs")) {
     if (knob.at("claim").get<std::string>().empty()) continue;
     const double tol = knob.at("claim_tolerance").get<double>();
-    bool holds = true, judged = true;
+    bool holds = true, judged = true, undetermined = false;
     std::string detail;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (rows[i].knob != &knob || rows[i].spec->at("reference").get<bool>()) continue;
@@ -325,7 +338,11 @@ int accuracy_command(const std::string& plan_path) {
           continue;
         }
         const bool within = std::fabs(d) <= tol * std::fabs(r) || std::fabs(d) <= 2.0 * e;
-        if (!within) {
+        if (!within && !std::isfinite(e)) {  // outside the tolerance, but with no error to judge it by
+          undetermined = true;
+          detail += fmt::format("{} {}: {:+.3f} ± ? ({:+.0f}%, no error); ", rows[i].spec->at("label").get<std::string>(),
+                                display(observables[q].at("name")).second, d, 100.0 * d / r);
+        } else if (!within) {
           holds = false;
           detail += fmt::format("{} {}: {:+.3f} ± {:.3f} ({:+.0f}%); ", rows[i].spec->at("label").get<std::string>(),
                                 display(observables[q].at("name")).second, d, e, 100.0 * d / r);
@@ -335,7 +352,8 @@ int accuracy_command(const std::string& plan_path) {
     claims.push_back({{"knob", knob.at("name")}, {"claim", knob.at("claim")}, {"tolerance", tol},
                       {"test", fmt::format("every observable of every row within {:.0f}% of the reference value, or within two combined "
                                            "standard errors", 100.0 * tol)},
-                      {"verdict", !judged ? "not judged (rows missing)" : holds ? "holds" : "fails"}, {"detail", detail}});
+                      {"verdict", !judged ? "not judged (rows missing)" : !holds ? "fails" : undetermined ? "not judged (errors missing)" : "holds"},
+                      {"detail", detail}});
   }
 
   // The presets the plot marks: measured rates turn their particle-steps into CPU time.
@@ -361,7 +379,7 @@ int accuracy_command(const std::string& plan_path) {
 
   // ACCURACY.md
   std::string md = fmt::format("# {}\n\nGenerated by `shear3d accuracy` ({}) from `{}` (base preset `{}`); every number is the mean "
-                               "over a row's realisations ± its standard error (their spread), Δ its deviation from the knob's "
+                               "over a row's realisations ± its standard error (their spread, floored at the mean within-run error / √n), Δ its deviation from the knob's "
                                "reference row (⋆) ± the combined error. CPU time: the row's runs as recorded in their run.h5 "
                                "(packs' settling apart).\n\n",
                                plan.at("title").get<std::string>(), code_revision(), plan.at("spec").get<std::string>(),
@@ -380,8 +398,8 @@ int accuracy_command(const std::string& plan_path) {
       const Value& v = r.values[q];
       if (r.status != "ok") md += "— | ";
       else if (!std::isfinite(v.mean)) md += "— | ";
-      else if (r.spec->at("reference").get<bool>()) md += pm(v.mean, v.sem) + " | ";
-      else md += pm(v.mean, v.sem) + " (" + (std::isfinite(dev[i][q]) ? (dev[i][q] >= 0 ? "+" : "") + pm(dev[i][q], err[i][q]) : "—") + ") | ";
+      else if (r.spec->at("reference").get<bool>()) md += pm(v.mean, v.error) + " | ";
+      else md += pm(v.mean, v.error) + " (" + (std::isfinite(dev[i][q]) ? (dev[i][q] >= 0 ? "+" : "") + pm(dev[i][q], err[i][q]) : "—") + ") | ";
     }
     md += "\n";
   }
@@ -472,10 +490,15 @@ int accuracy_command(const std::string& plan_path) {
     data += "\n\n";
     ++nblock;
   }
-  for (const auto& m : marks)
-    if (m.at("estimated_cpu_s").is_number()) xmin = std::min(xmin, m.at("estimated_cpu_s").get<double>() / 60.0),
-                                             xmax = std::max(xmax, m.at("estimated_cpu_s").get<double>() / 60.0);
   if (!std::isfinite(xmin)) xmin = 0.1, xmax = 10;
+  // Presets within a decade of the rows are drawn at their cost; costlier ones are named at the right edge.
+  std::string beyond;
+  for (const auto& m : marks)
+    if (m.at("estimated_cpu_s").is_number()) {
+      const double x = m.at("estimated_cpu_s").get<double>() / 60.0;
+      if (x > 10.0 * xmax) beyond += fmt::format("{}{}: ~{:.0f}", beyond.empty() ? "" : ", ", m.at("name").get<std::string>(), x);
+      else xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+    }
   const fs::path dat = R / "accuracy.dat";
   io::write_text_atomically(dat, data);
   const int cols = nobs > 4 ? 3 : 2, lines = static_cast<int>((nobs + cols - 1) / cols);
@@ -495,9 +518,11 @@ int accuracy_command(const std::string& plan_path) {
     for (const auto& m : marks) {
       if (!m.at("estimated_cpu_s").is_number()) continue;
       const double x = m.at("estimated_cpu_s").get<double>() / 60.0;
+      if (x > xmax * 1.5) continue;
       gp += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead dt 3 lc rgb '#888888'\nset label '{1}' at {0},graph {2} rotate by 90 right font ',10' tc rgb '#555555'\n",
                         x, escape_gnuplot(m.at("name").get<std::string>()), 0.97 - 0.25 * (mi++ % 2));
     }
+    if (!beyond.empty()) gp += fmt::format("set label 'off the axis: {} core-min' at graph 0.98, graph 0.04 right font ',10' tc rgb '#555555'\n", escape_gnuplot(beyond));
     gp += "plot ";
     for (std::size_t k = 0; k < knob_names.size(); ++k)
       gp += fmt::format("'{}' index {} using 1:2:3 with yerrorbars pt {} ps 1.1 lc rgb '{}' title '{}', ", dat.string(), block[q][k],

@@ -1,5 +1,6 @@
 #include "apps/pooled_onset.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/onset_fit.hpp"
@@ -22,9 +23,14 @@ PooledOnset pooled_onset(const std::vector<SweepPoint>& sweep, std::size_t n) {
     }
     const auto f = analysis::fit_onset(H, a, e);
     const auto f_fixed = analysis::fit_onset(H, a, e_fixed);
-    hs[k] = f.converged ? f.h_star : NAN, hs_err[k] = f.converged ? f.h_star_err : NAN;
-    hs_err_fixed[k] = f_fixed.converged ? f_fixed.h_star_err : NAN;
-    lambdas[k] = f.converged ? f.lambda : NAN, lambda_err[k] = f.converged ? f.lambda_err : NAN;
+    // A fit counts if it converged to an onset inside the heights it was fitted on: an H* below 0 or
+    // above the tallest H is an extrapolation the points do not support (a flagged fit, as analyze flags).
+    double top = 0.0;
+    for (const double h : H) top = std::max(top, h);
+    auto inside = [&](const analysis::OnsetFit& g) { return g.converged && g.h_star > 0.0 && g.h_star < top; };
+    hs[k] = inside(f) ? f.h_star : NAN, hs_err[k] = inside(f) ? f.h_star_err : NAN;
+    hs_err_fixed[k] = inside(f_fixed) ? f_fixed.h_star_err : NAN;
+    lambdas[k] = inside(f) ? f.lambda : NAN, lambda_err[k] = inside(f) ? f.lambda_err : NAN;
   }
   return {analysis::pool(hs, hs_err), analysis::pool(hs, hs_err_fixed), analysis::pool(lambdas, lambda_err), hs, hs_err};
 }

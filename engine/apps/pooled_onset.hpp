@@ -1,7 +1,7 @@
 // H* from pooled ensembles (Fig. 5's inset, and the accuracy study's H* rows): the onset fit of
 // analysis/onset_fit.hpp per realisation, on that realisation's offsets a(H) against its own measured
 // free surface H_m (the asked H where it has none), then pooled over the realisations: the spread of
-// their H* is its error.
+// their H* is its error. A realisation's fit counts only if it converged to 0 < H* < its tallest H.
 #pragma once
 
 #include <nlohmann/json.hpp>
