@@ -252,6 +252,26 @@ int report_command(const std::string& plan_path) {
   nlohmann::json summary = {{"preset", plan.at("preset")}, {"results", R.string()}, {"split_radius", rs},
                             {"code_revision", code_revision()}, {"realisations", realisations}, {"heights", ensembles.size()},
                             {"claims", list}, {"error_ratios", ratios}};
+  // The claims the accuracy study judges (the friction one: its rows change mu): from the study on this
+  // preset, results/accuracy[-<preset>]/accuracy.json beside this tree, if it has been made.
+  const std::string preset_name = plan.at("preset").get<std::string>();
+  const fs::path accuracy = R.parent_path() / (preset_name == "default" ? std::string("accuracy") : "accuracy-" + preset_name) / "accuracy.json";
+  std::string accuracy_md = "\n## Claims the accuracy study judges\n\n";
+  summary["accuracy_claims"] = nlohmann::json::array();
+  if (fs::exists(accuracy)) {
+    const auto acc = nlohmann::json::parse(io::read_text(accuracy));
+    accuracy_md += "From `" + accuracy.string() + "` (`make accuracy" + (preset_name == "default" ? "" : " PRESET=" + preset_name) +
+                   "`), whose rows vary one knob from this preset:\n\n| claim | verdict | test | detail |\n|---|---|---|---|\n";
+    for (const auto& c : acc.at("claims")) {
+      summary["accuracy_claims"].push_back(c);
+      accuracy_md += fmt::format("| {} | **{}** | {} | {} |\n", c.at("claim").get<std::string>(), c.at("verdict").get<std::string>(),
+                                 c.at("test").get<std::string>(), c.at("detail").get<std::string>().empty() ? "-" : c.at("detail").get<std::string>());
+    }
+  } else {
+    accuracy_md += "The paper's \"changing the friction coefficients does not change the behaviour qualitatively\" is judged by the "
+                   "accuracy study's friction rows: `make accuracy" + std::string(preset_name == "default" ? "" : " PRESET=" + preset_name) +
+                   "` has not been run for this preset (" + accuracy.string() + ").\n";
+  }
   io::write_text_atomically(R / "summary.json", summary.dump(2) + "\n");
   std::string md = fmt::format("# Claims of Cheng et al. (2006) at preset `{}` (R_s = {} d, {} fill heights x {} realisations, revision {})\n\n"
                                "Each claim is judged on the ensemble: means over the realisations, with their standard error "
@@ -273,7 +293,7 @@ int report_command(const std::string& plan_path) {
         "1 means one run's error bar is honest about another realisation; the within-run error is from the blocking "
         "analysis, the 'fixed blocks' column from protocol.blocks equal blocks (the estimate before it).\n\n"
         "| quantity | heights | spread / within-run error, fixed blocks | spread / within-run error, blocking | median spread (s.d.) |\n"
-        "|---|---|---|---|---|\n" + ratio_md;
+        "|---|---|---|---|---|\n" + ratio_md + accuracy_md;
   io::write_text_atomically(R / "REPORT.md", md);
   fmt::print("report: {} of {} claims hold on the ensemble of {} realisations -> {}\n", held, claims.size(), realisations,
              (R / "REPORT.md").string());
