@@ -218,4 +218,15 @@ contains real_report "$R/REPORT.md" "| held in |"
 contains real_fig_csv "$R/fig1.csv" "omega0_over_Omega_sem"
 contains real_fig_note "$R/fig1.csv" "_sem its standard error"
 
+# 10. a study's target error (make reproduce TARGET=...): shear3d target compares each height's standard
+# error over realisations with the target and asks for more realisations, from their spread, where it is not
+# met; a loose target is met (0), a tight one asks for more than the study has, a bad one is refused (2)
+expect target_loose 0 "$bin" target "$R/plan.json" omega0=1000 --needed
+[ "$(cat "$tmp/out")" = 0 ] && ok || bad "target: a loose target is not met: $(cat "$tmp/out")"
+expect target_tight 0 "$bin" target "$R/plan.json" omega0=1e-6 --needed
+[ "$(cat "$tmp/out")" -gt 3 ] && ok || bad "target: a tight target does not ask for more than 3 realisations: $(cat "$tmp/out")"
+expect target_says 0 "$bin" target "$R/plan.json" omega0=1e-6
+contains target_verdict "$tmp/out" "not met (3 realisations)"
+expect target_bad 2 "$bin" target "$R/plan.json" omega_0=0.1
+
 finish
