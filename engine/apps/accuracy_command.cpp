@@ -306,11 +306,19 @@ int accuracy_command(const std::string& plan_path) {
           y.push_back(r.values[q].mean), e.push_back(r.values[q].error);
         }
       const auto fit = analysis::fit_line(x, y, e);
-      fk["observables"][observables[q].at("name").get<std::string>()] =
-          fit.ok ? nlohmann::json{{"a", fit.a}, {"a_err", fit.a_err}, {"b", fit.b}, {"b_err", fit.b_err}, {"points", fit.points},
-                                  {"chi2_per_dof", finite_or_null(fit.chi2_per_dof)}, {"errors_scaled", fit.scaled},
-                                  {"value", fit.at(1.0 / to)}, {"value_err", fit.error_at(1.0 / to)}}
-                 : nlohmann::json{{"points", fit.points}, {"value", nullptr}};
+      nlohmann::json fj = fit.ok ? nlohmann::json{{"a", fit.a}, {"a_err", fit.a_err}, {"b", fit.b}, {"b_err", fit.b_err}, {"points", fit.points},
+                                                  {"chi2_per_dof", finite_or_null(fit.chi2_per_dof)}, {"errors_scaled", fit.scaled},
+                                                  {"value", fit.at(1.0 / to)}, {"value_err", fit.error_at(1.0 / to)}}
+                                 : nlohmann::json{{"points", fit.points}, {"value", nullptr}};
+      // Against the paper's value, where the spec gives one: the difference and its error (ours and the
+      // paper's in quadrature), in units of that error.
+      const auto& o = observables[q];
+      if (fit.ok && o.contains("paper") && o.at("paper").is_number()) {
+        const double p = o.at("paper").get<double>(), pe = o.at("paper_error").is_number() ? o.at("paper_error").get<double>() : 0.0;
+        const double d = fit.at(1.0 / to) - p, e = std::hypot(fit.error_at(1.0 / to), pe);
+        fj["paper"] = p, fj["paper_error"] = finite_or_null(pe > 0 ? pe : NAN), fj["minus_paper"] = d, fj["minus_paper_err"] = e;
+      }
+      fk["observables"][o.at("name").get<std::string>()] = fj;
     }
     finite.push_back(fk);
   }
@@ -414,21 +422,26 @@ int accuracy_command(const std::string& plan_path) {
   if (!finite.empty()) {
     md += "\n## Finite size\n\n";
     for (const auto& fk : finite) {
-      md += fmt::format("Knob `{}`: {}; extrapolated to R_s = {:g} d.\n\n| observable | a (R_s → ∞) | b | points | χ²/dof | at R_s = {:g} d |\n|---|---|---|---|---|---|\n",
+      md += fmt::format("Knob `{}`: {}; extrapolated to R_s = {:g} d.\n\n| observable | a (R_s → ∞) | b | points | χ²/dof | at R_s = {:g} d | the paper | ours − paper |\n|---|---|---|---|---|---|---|---|\n",
                         fk.at("knob").get<std::string>(), fk.at("model").get<std::string>(), fk.at("extrapolate_to_Rs").get<double>(),
                         fk.at("extrapolate_to_Rs").get<double>());
       for (const auto& o : observables) {
         const std::string name = o.at("name").get<std::string>();
         const auto& f = fk.at("observables").at(name);
         if (!f.at("value").is_number()) {
-          md += fmt::format("| {} | — | — | {} | — | — |\n", display(name).second, f.at("points").get<int>());
+          md += fmt::format("| {} | — | — | {} | — | — | — | — |\n", display(name).second, f.at("points").get<int>());
           continue;
         }
-        md += fmt::format("| {} | {} | {} | {} | {} | **{}** |\n", display(name).second, pm(f.at("a"), f.at("a_err")), pm(f.at("b"), f.at("b_err")),
+        const bool paper = f.contains("paper");
+        md += fmt::format("| {} | {} | {} | {} | {} | **{}** | {} | {} |\n", display(name).second, pm(f.at("a"), f.at("a_err")), pm(f.at("b"), f.at("b_err")),
                           f.at("points").get<int>(), f.at("chi2_per_dof").is_number() ? fmt::format("{:.2f}{}", f.at("chi2_per_dof").get<double>(), f.at("errors_scaled").get<bool>() ? " (errors scaled)" : "") : "— (2 points)",
-                          pm(f.at("value"), f.at("value_err")));
+                          pm(f.at("value"), f.at("value_err")),
+                          paper ? (f.at("paper_error").is_number() ? pm(f.at("paper"), f.at("paper_error"), 2) : fmt::format("{:.2f}", f.at("paper").get<double>())) : "—",
+                          paper ? fmt::format("{:+.3f} ± {:.3f} ({:.1f}σ)", f.at("minus_paper").get<double>(), f.at("minus_paper_err").get<double>(),
+                                              std::fabs(f.at("minus_paper").get<double>()) / f.at("minus_paper_err").get<double>())
+                                : "—");
       }
-      md += "\nThe paper (R_s = 29.2 d): H* = 0.60 ± 0.02 R_s, σ = 0.18 R_s.\n\n";
+      md += "\nThe paper's values (R_s = 29.2 d) are the spec's (`paper`, `paper_error`); the difference's error is ours and the paper's in quadrature.\n\n";
     }
   }
   if (!claims.empty()) {

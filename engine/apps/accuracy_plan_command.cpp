@@ -182,7 +182,8 @@ int accuracy_plan_command(const PlanArgs& a) {
   top["observables"] = nlohmann::json::array();
   for (const auto& o : acc.observables)
     top["observables"].push_back({{"name", o.name}, {"sweep", o.sweep}, {"H_over_Rs", o.sweep ? nlohmann::json() : nlohmann::json(o.h_over_rs)},
-                                  {"where", o.where}});
+                                  {"where", o.where}, {"paper", o.has_paper ? nlohmann::json(o.paper) : nlohmann::json()},
+                                  {"paper_error", o.has_paper && o.paper_error > 0 ? nlohmann::json(o.paper_error) : nlohmann::json()}});
   top["runs"] = nlohmann::json::array();
   for (const auto& id : graph_order) {
     const auto& r = graph.at(id).run;

@@ -132,7 +132,7 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
   for (const toml::node& o : *observables) {
     const toml::table* t = o.as_table();
     if (!t) fail(o, name, "[[observable]] must be a table");
-    check_keys(*t, name, "[[observable]]", {"name", "H"});
+    check_keys(*t, name, "[[observable]]", {"name", "H", "paper", "paper_error"});
     AccuracyObservable ob;
     ob.where = where(o.source(), name);
     if (!(*t)["name"]) fail(o, name, "[[observable]] needs a name");
@@ -148,6 +148,14 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
     } else if (!ob.sweep) {
       fail(o, name, "observable '" + ob.name + "' needs H (\"0.4R_s\")");
     }
+    for (const char* k : {"paper", "paper_error"})
+      if (const toml::node* p = (*t)[k].node()) {
+        if (!(p->is_floating_point() || p->is_integer())) fail(*p, name, std::string("observable.") + k + ": expected a number");
+        (std::string(k) == "paper" ? ob.paper : ob.paper_error) = *p->value<double>();
+        if (std::string(k) == "paper") ob.has_paper = true;
+        else if (!(ob.paper_error >= 0.0)) fail(*p, name, "observable.paper_error: expected a number >= 0");
+      }
+    if ((*t)["paper_error"] && !ob.has_paper) fail(*(*t)["paper_error"].node(), name, "observable.paper_error without paper");
     s.observables.push_back(ob);
   }
 

@@ -4,7 +4,8 @@
 // validated) where the study is planned, and their errors located at the row's value.
 //
 //   [accuracy]   title, base (a preset name), realisations (of every row), presets (marked on the plot)
-//   [[observable]]  name (a pooled number of the ensembles, or "H_star_over_Rs"), H ("0.4R_s"; not for H*)
+//   [[observable]]  name (a pooled number of the ensembles, or "H_star_over_Rs"), H ("0.4R_s"; not for H*),
+//                paper, paper_error (the paper's value, compared with the finite-size extrapolation)
 //   [[knob]]     name, title, key (what a plain value sets), values = [v, ..., or { value, label, set,
 //                preset, sweep }], reference (a value or label), sweep (values or labels whose rows run
 //                every height of the base sweep, for H*), extrapolate_to (R_s in d: the finite-size fit
@@ -39,6 +40,8 @@ struct AccuracyObservable {
   bool sweep = false;       // H_star_over_Rs: from a row's whole sweep
   double h_over_rs = 0.0;   // otherwise the height, relative to each row's own R_s
   std::string h_text;       // as written ("0.4R_s")
+  double paper = 0.0, paper_error = 0.0;  // the paper's value at its R_s (0: none; error 0: not given)
+  bool has_paper = false;
   std::string where;
 };
 
