@@ -51,9 +51,10 @@ std::string first_line(const std::string& s) {
   return end == std::string::npos ? s : s.substr(0, end);
 }
 
-RunRecord read_record(const nlohmann::json& run) {
+RunRecord read_record(const nlohmann::json& run, const fs::path& R) {
   RunRecord r;
-  const fs::path dir = run.at("dir").get<std::string>();
+  // This tree's runs and packs, wherever the plan was made (as pool and target find them).
+  const fs::path dir = R / "runs" / run.at("id").get<std::string>();
   r.pack_id = run.value("pack_id", "");
   if (fs::exists(dir / "run.h5")) {
     const io::RunFileData d = io::read_run_file(dir / "run.h5");
@@ -66,13 +67,13 @@ RunRecord read_record(const nlohmann::json& run) {
       r.estimated = true;
       r.wall_s = r.cpu_s = d.particle_steps_per_s > 0 ? r.particle_steps / d.particle_steps_per_s : NAN;
     } else {
-      r.wall_s = d.wall_s, r.cpu_s = d.cpu_s;
+      r.wall_s = d.wall_s, r.cpu_s = d.cpu_s * static_cast<double>(std::max<std::int64_t>(1, d.processes));
     }
     r.pack_cpu_s = d.settle_cpu_s;
   } else if (fs::exists(dir / "run.failed.txt")) {
     r.failure = first_line(io::read_text(dir / "run.failed.txt"));
-  } else if (const std::string pack = run.value("pack", ""); !pack.empty() && fs::exists(pack + ".failed.txt")) {
-    r.failure = "settling its pack: " + first_line(io::read_text(pack + ".failed.txt"));
+  } else if (!r.pack_id.empty() && fs::exists(R / "packs" / (r.pack_id + ".h5.failed.txt"))) {
+    r.failure = "settling its pack: " + first_line(io::read_text(R / "packs" / (r.pack_id + ".h5.failed.txt")));
   }
   return r;
 }
@@ -191,7 +192,7 @@ int accuracy_command(const std::string& plan_path) {
   const auto& heights = plan.at("heights");
 
   std::map<std::string, RunRecord> records;
-  for (const auto& run : plan.at("runs")) records[run.at("id").get<std::string>()] = read_record(run);
+  for (const auto& run : plan.at("runs")) records[run.at("id").get<std::string>()] = read_record(run, R);
 
   // Per row: status, cost, the observables.
   struct Row {
@@ -338,22 +339,28 @@ int accuracy_command(const std::string& plan_path) {
         continue;
       }
       const Row* ref = reference_of(rows[i]);
+      if (!ref || ref->status != "ok") {
+        judged = false;
+        detail += "the reference row has no numbers; ";
+        break;
+      }
       for (std::size_t q = 0; q < nobs; ++q) {
         const double r = ref->values[q].mean, d = dev[i][q], e = err[i][q];
         if (!std::isfinite(d)) {
-          if (std::isfinite(r)) holds = false, detail += fmt::format("{} {}: none; ", rows[i].spec->at("label").get<std::string>(),
-                                                                    display(observables[q].at("name")).second);
+          // A number the reference has and this row lacks (its fits failed): nothing to compare.
+          if (std::isfinite(r)) undetermined = true, detail += fmt::format("{} {}: no value; ", rows[i].spec->at("label").get<std::string>(),
+                                                                          display(observables[q].at("name")).second);
           continue;
         }
         const bool within = std::fabs(d) <= tol * std::fabs(r) || std::fabs(d) <= 2.0 * e;
         if (!within && !std::isfinite(e)) {  // outside the tolerance, but with no error to judge it by
           undetermined = true;
-          detail += fmt::format("{} {}: {:+.3f} ± ? ({:+.0f}%, no error); ", rows[i].spec->at("label").get<std::string>(),
-                                display(observables[q].at("name")).second, d, 100.0 * d / r);
+          detail += fmt::format("{} {}: {:+.3f} ± ? ({}, no error); ", rows[i].spec->at("label").get<std::string>(),
+                                display(observables[q].at("name")).second, d, r != 0.0 ? fmt::format("{:+.0f}%", 100.0 * d / r) : "of 0");
         } else if (!within) {
           holds = false;
-          detail += fmt::format("{} {}: {:+.3f} ± {:.3f} ({:+.0f}%); ", rows[i].spec->at("label").get<std::string>(),
-                                display(observables[q].at("name")).second, d, e, 100.0 * d / r);
+          detail += fmt::format("{} {}: {:+.3f} ± {:.3f} ({}); ", rows[i].spec->at("label").get<std::string>(),
+                                display(observables[q].at("name")).second, d, e, r != 0.0 ? fmt::format("{:+.0f}%", 100.0 * d / r) : "of 0");
         }
       }
     }
@@ -401,7 +408,7 @@ int accuracy_command(const std::string& plan_path) {
     const Row& r = rows[i];
     md += fmt::format("| {} | {}{} | {} | {} | ", r.knob->at("name").get<std::string>(), r.spec->at("label").get<std::string>(),
                       r.spec->at("reference").get<bool>() ? " ⋆" : "", r.spec->at("realisations").get<int>(),
-                      r.status == "ok" ? fmt::format("{:.3g}{}", r.cpu_s / 60.0, r.estimated ? "~" : "") : r.status);
+                      r.status != "ok" ? r.status : std::isfinite(r.cpu_s) ? fmt::format("{:.3g}{}", r.cpu_s / 60.0, r.estimated ? "~" : "") : "?");
     for (std::size_t q = 0; q < nobs; ++q) {
       const Value& v = r.values[q];
       if (r.status != "ok") md += "— | ";
@@ -463,8 +470,9 @@ int accuracy_command(const std::string& plan_path) {
   md += "\n## Presets\n\nTheir CPU time for these observables (their own realisations), from their particle-steps at the rows' median rate "
         "of " + (std::isfinite(rate) ? fmt::format("{:.3g}", rate) : std::string("?")) + " particle-steps per CPU second:\n\n";
   for (const auto& m : marks)
-    md += fmt::format("- {}: R_s = {:g} d, {} realisations, ~{:.0f} CPU min\n", m.at("name").get<std::string>(), m.at("split_radius").get<double>(),
-                      m.at("realisations").get<int>(), number_or_nan(m.at("estimated_cpu_s")) / 60.0);
+    md += fmt::format("- {}: R_s = {:g} d, {} realisations, {}\n", m.at("name").get<std::string>(), m.at("split_radius").get<double>(),
+                      m.at("realisations").get<int>(), m.at("estimated_cpu_s").is_number() ? fmt::format("~{:.0f} CPU min", m.at("estimated_cpu_s").get<double>() / 60.0)
+                                                                                             : std::string("cost unknown (no row has a measured rate)"));
   io::write_text_atomically(R / "ACCURACY.md", md);
 
   // The plot: one panel per observable, |deviation| against CPU time, log-log.

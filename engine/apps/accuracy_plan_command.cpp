@@ -16,6 +16,7 @@
 
 #include "apps/batch.hpp"
 #include "apps/cost_estimate.hpp"
+#include "apps/figure_numbers.hpp"
 #include "apps/plan_rules.hpp"
 #include "core/error.hpp"
 #include "io/text_file.hpp"
@@ -53,6 +54,12 @@ int accuracy_plan_command(const PlanArgs& a) {
   if (fs::is_regular_file(exp / "sweep.toml")) base_layers.push_back((exp / "sweep.toml").string());
   base_layers.push_back(preset_path(a.experiments, acc.base));
 
+  for (const auto& o : acc.observables)
+    if (!o.sweep && !figure_number(o.name)) {
+      std::string names;
+      for (const auto& q : figure_numbers()) names += std::string(names.empty() ? "" : ", ") + q.name;
+      throw spec::SpecError(o.where + ": observable '" + o.name + "' is no pooled number (" + names + ", or H_star_over_Rs)");
+    }
   std::map<std::string, GraphRun> graph;  // by run id
   std::vector<std::string> graph_order;
   nlohmann::json heights = nlohmann::json::array(), knobs = nlohmann::json::array();
@@ -114,7 +121,10 @@ int accuracy_plan_command(const PlanArgs& a) {
       rj["estimated_particle_steps"] = steps;
       for (std::size_t i = 0; i < study.base.sweep_heights.size(); ++i) {
         const double h = study.base.sweep_heights[i];
-        const std::string label = knob.name + "-" + std::to_string(ri) + "-" + ensemble_label(h, rs, labels_taken);
+        const std::string prefix = knob.name + "-" + std::to_string(ri) + "-";
+        std::string label = prefix + ensemble_label(h, rs, {});
+        for (int k = 2; std::find(labels_taken.begin(), labels_taken.end(), label) != labels_taken.end(); ++k)
+          label = prefix + ensemble_label(h, rs, {}) + "-" + std::to_string(k);
         labels_taken.push_back(label);
         nlohmann::json ids = nlohmann::json::array();
         std::vector<std::string> dirs;
@@ -201,8 +211,9 @@ int accuracy_plan_command(const PlanArgs& a) {
     std::vector<std::string> layers = {base_layers.front(), preset_path(a.experiments, name)};
     const spec::ResolvedSpec p = spec::load_cell_spec(cell, a.overrides, layers);
     double steps = 0.0;
+    std::set<double> heights_done;  // the observables' heights, each once (as the rows run them)
     for (const auto& o : acc.observables) {
-      if (o.sweep) continue;
+      if (o.sweep || !heights_done.insert(o.h_over_rs).second) continue;
       const spec::ResolvedSpec h = spec::load_cell_spec(cell, [&] {
         auto v = a.overrides;
         v.push_back("geometry.fill_height=" + exact(o.h_over_rs * p.config.split_radius));

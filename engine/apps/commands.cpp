@@ -130,6 +130,7 @@ int run_command(const RunArgs& a) {
   meta.started_utc = utc_now();
   meta.seed = spec.config.seed;
   meta.run_id = spec.run_id;
+  meta.processes = a.domain ? a.domain->ranks() : 1;
 
   meta.initial = resume ? "resumed from " + checkpoint_path.string() : start.description;
   std::unique_ptr<io::H5mdSnapshotWriter> snapshots;

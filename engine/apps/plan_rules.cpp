@@ -66,14 +66,23 @@ std::string pool_rule(const std::string& ensemble_file, const std::string& plan_
 }
 
 namespace {
+// A hard link (the same bits, no space), or a copy where the trees are on different file systems.
+void link_or_copy(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_hard_link(from, to, ec);
+  if (ec) fs::copy_file(from, to);
+}
+
 void link_tree(const fs::path& from, const fs::path& to) {
   fs::create_directories(to.parent_path());
   const fs::path tmp = to.string() + ".linking";
   fs::remove_all(tmp);
   fs::create_directories(tmp);
-  for (const auto& e : fs::directory_iterator(from))
-    if (e.is_regular_file() && e.path().extension() != ".failed" && e.path().filename() != "checkpoint.h5")
-      fs::create_hard_link(e.path(), tmp / e.path().filename());
+  for (const auto& e : fs::directory_iterator(from)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || name == "checkpoint.h5" || name.find(".tmp.") != std::string::npos) continue;
+    link_or_copy(e.path(), tmp / name);
+  }
   fs::rename(tmp, to);  // whole or not at all
 }
 }  // namespace
@@ -97,7 +106,7 @@ bool link_finished_pack(const fs::path& pack_file, const std::vector<std::string
     const fs::path other = fs::path(t) / "packs" / pack_file.filename();
     if (fs::exists(other) && fs::absolute(other) != fs::absolute(pack_file)) {
       fs::create_directories(pack_file.parent_path());
-      fs::create_hard_link(other, pack_file);
+      link_or_copy(other, pack_file);
       return true;
     }
   }

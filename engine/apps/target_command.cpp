@@ -50,9 +50,10 @@ int target_command(const std::string& plan_path, const std::string& target, bool
     if (!std::isfinite(mean)) continue;  // not defined at this height (e.g. no axial fit below H*)
     // Realisations with a value per realisation run (some fits fail): scale the count back to runs.
     const double per_run = n / have;
+    // In double, capped before the conversion: a target far below the spread asks for more than an int holds.
     int here = 0;
     if (!std::isfinite(sem)) here = have + 1;  // one value: no spread yet
-    else if (sem > goal) here = std::max(have + 1, static_cast<int>(std::ceil(n * (sem / goal) * (sem / goal) / per_run)));
+    else if (sem > goal) here = static_cast<int>(std::min(1e9, std::max(have + 1.0, std::ceil(n * (sem / goal) * (sem / goal) / per_run))));
     if (!needed_only)
       fmt::print("  {}  {} = {:.4g} +- {} (n = {:g}){}\n", h.at("label").get<std::string>(), name, mean,
                  std::isfinite(sem) ? fmt::format("{:.3g}", sem) : "?", n, here ? fmt::format("  -> {} realisations", here) : "");

@@ -149,6 +149,7 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   f.set_attribute("/", "finished_utc", meta.finished_utc);
   f.set_attribute("/", "wall_s", r.wall_s);
   f.set_attribute("/", "cpu_s", r.cpu_s);
+  f.set_attribute("/", "processes", static_cast<std::int64_t>(meta.processes));
   f.set_attribute("/", "particle_steps_per_s", r.particle_steps_per_s);
   f.set_attribute("/", "effects", r.effects);
   f.set_attribute("/", "command_line", meta.command_line);
@@ -296,6 +297,7 @@ RunFileData read_run_file(const std::filesystem::path& path) {
   d.cpu_s = f.has_attribute("/", "cpu_s") ? f.read_attribute_double("/", "cpu_s") : NAN;
   d.particle_steps_per_s = f.read_attribute_double("/", "particle_steps_per_s");
   d.resumed_from_step = f.read_attribute_int64("/", "resumed_from_step");
+  d.processes = f.has_attribute("/", "processes") ? f.read_attribute_int64("/", "processes") : 1;
   if (f.has_attribute("/target", "observable")) {
     d.target.observable = f.read_attribute_string("/target", "observable");
     d.target.target = f.read_attribute_double("/target", "target");

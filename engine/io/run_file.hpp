@@ -14,6 +14,7 @@
 //   /                  attrs  format = "shear3d-run", format_version = 3, code_revision, seed (uint64),
 //                             started_utc, finished_utc (ISO 8601 strings), wall_s (s, whole run),
 //                             cpu_s (s, CPU time of the writing process over the run; absent before 2026-12),
+//                             processes (MPI processes sharing the run; absent before 2026-12),
 //                             particle_steps_per_s (driven stages), effects (active physics),
 //                             command_line, neighbor_builds, resumed_from_step (-1: not resumed),
 //                             run_id (hash of the resolved physics), initial (where the grains came
@@ -80,6 +81,7 @@ struct RunMetadata {
   std::uint64_t seed = 0;
   std::string run_id;  // hash of the resolved physics (spec::ResolvedSpec::run_id)
   std::string initial; // where the grains came from ("settle", "pack <id> (<file>)", ...)
+  int processes = 1;    // MPI processes the run was shared among (cpu_s is the first one's)
 };
 
 // Throws std::runtime_error if the result's arrays are inconsistent with its bins (nothing is written
@@ -117,6 +119,7 @@ struct RunFileData {
   double cpu_s = 0.0;               // NaN in files written before it was recorded
   double particle_steps_per_s = 0.0;  // driven stages
   std::int64_t resumed_from_step = -1;
+  std::int64_t processes = 1;     // absent before it was recorded: 1
   double settle_wall_s = NAN, settle_cpu_s = NAN;  // /settle: the pack's (or settling's) cost, if recorded
   scene::TargetOutcome target;  // /target, if the run averaged to a target (observable empty otherwise)
 };

@@ -246,8 +246,10 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
       const long done = average_end - transient_end;
       if (out.target.reached <= c.target_error || average_end >= max_end) break;
       const double need = std::isfinite(out.target.reached) ? done * 1.1 * std::pow(out.target.reached / c.target_error, 2.0) : 2.0 * done;
-      const long blocks = std::max(1L, static_cast<long>(std::ceil((need - done) / block_steps)));
-      average_end = std::min(max_end, average_end + blocks * block_steps);
+      // In double and clamped to the longest allowed before it becomes a step count.
+      const double blocks = std::max(1.0, std::ceil((need - done) / static_cast<double>(block_steps)));
+      const double end = std::min(static_cast<double>(max_end), static_cast<double>(average_end) + blocks * static_cast<double>(block_steps));
+      average_end = static_cast<long>(end);
       average_to(average_end);
       out.omega = field.result();
     }

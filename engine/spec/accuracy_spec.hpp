@@ -7,7 +7,7 @@
 //   [[observable]]  name (a pooled number of the ensembles, or "H_star_over_Rs"), H ("0.4R_s"; not for H*),
 //                paper, paper_error (the paper's value, compared with the finite-size extrapolation)
 //   [[knob]]     name, title, key (what a plain value sets), values = [v, ..., or { value, label, set,
-//                preset, sweep }], reference (a value or label), sweep (values or labels whose rows run
+//                preset }], reference (a value or label), sweep (values or labels whose rows run
 //                every height of the base sweep, for H*), extrapolate_to (R_s in d: the finite-size fit
 //                a + b/R_s), claim + claim_tolerance (a paper's statement the rows judge)
 #pragma once

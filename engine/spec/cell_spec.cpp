@@ -656,6 +656,8 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
       throw SpecError(at + ": protocol.target_error: expected \"<observable>=<error > 0>\" with one of " + names + ", got \"" +
                       c.target_error + "\"");
     c.cell.target_error = x;
+    // One physics, one id: "R_c=0.005" and "R_c_over_Rs=5e-3" are the same target.
+    c.target_error = c.cell.target_observable + "=" + format_real(x);
     if (c.cell.max_average_time > 0.0 && c.cell.max_average_time < c.cell.average_time)
       throw SpecError((applied.set_keys.count("protocol.max_average_time") ? applied.set_keys.at("protocol.max_average_time").where : at) +
                       ": protocol.max_average_time is below protocol.average_time");

@@ -662,6 +662,8 @@ TEST(CellSpec, TargetErrorIsParsedValidatedAndInTheRunIdOnlyWhenSet) {
   EXPECT_NE(r.run_id, parse("").run_id);
   EXPECT_EQ(r.pack_id, parse("").pack_id);  // the pack does not depend on how long a run averages
   EXPECT_EQ(parse("[protocol]\ntarget_error = \"\"\n").run_id, parse("").run_id);
+  // One target, one id, however it is written.
+  EXPECT_EQ(parse("[protocol]\ntarget_error = \"R_c_over_Rs=5e-3\"\nmax_average_time = 500.0\n").run_id, r.run_id);
   for (const char* bad : {"R_c", "Rc=0.1", "R_c=-1", "R_c=0.1x"}) {
     const std::string e = test::error_of(std::string("[protocol]\ntarget_error = \"") + bad + "\"\n");
     EXPECT_TRUE(test::starts_with(e, "cell.toml:2:16: ")) << e;
