@@ -371,6 +371,51 @@ int accuracy_command(const std::string& plan_path) {
                       {"detail", detail}});
   }
 
+  // The settings the front supports: per knob, the rows whose |deviation| + error stays within the stated
+  // tolerance for every observable that has one (and a value), and the cheapest of them.
+  nlohmann::json supported = nlohmann::json::array();
+  const nlohmann::json tolerance = plan.value("tolerance", nlohmann::json::object());
+  // The base preset's row of a knob: the one that holds the runs of a row without overrides.
+  std::set<std::string> base_runs;
+  for (const auto& r : rows)
+    if (base_runs.empty() && r.spec->at("overrides").empty() && r.spec->at("preset").get<std::string>().empty())
+      for (const auto& id : r.spec->at("runs")) base_runs.insert(id.get<std::string>());
+  auto holds_base = [&](const Row& r) {
+    if (base_runs.empty()) return false;
+    std::set<std::string> ids;
+    for (const auto& id : r.spec->at("runs")) ids.insert(id.get<std::string>());
+    return std::includes(ids.begin(), ids.end(), base_runs.begin(), base_runs.end());
+  };
+  if (!tolerance.empty())
+    for (const auto& knob : plan.at("knobs")) {
+      nlohmann::json within = nlohmann::json::array(), unresolved = nlohmann::json::array();
+      const Row* cheapest = nullptr;
+      const Row* base = nullptr;
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        const Row& r = rows[i];
+        if (r.knob != &knob) continue;
+        if (!base && holds_base(r)) base = &r;
+        if (r.status != "ok") continue;
+        bool ok = true, resolved = true;
+        for (std::size_t q = 0; q < nobs; ++q) {
+          const std::string name = observables[q].at("name").get<std::string>();
+          if (!tolerance.contains(name)) continue;
+          const bool ref = r.spec->at("reference").get<bool>();
+          const double loss = ref ? rows[i].values[q].error : std::fabs(dev[i][q]) + err[i][q];
+          if (!std::isfinite(loss)) { resolved = false; continue; }
+          ok &= loss <= tolerance.at(name).get<double>();
+        }
+        if (!resolved) unresolved.push_back(r.spec->at("label"));
+        if (ok && resolved) {
+          within.push_back(r.spec->at("label"));
+          if (!cheapest || r.cpu_s < cheapest->cpu_s) cheapest = &r;
+        }
+      }
+      supported.push_back({{"knob", knob.at("name")}, {"within", within}, {"unresolved", unresolved},
+                           {"cheapest", cheapest ? nlohmann::json(cheapest->spec->at("label")) : nlohmann::json()},
+                           {"base", base ? nlohmann::json(base->spec->at("label")) : nlohmann::json()}});
+    }
+
   // The presets the plot marks: measured rates turn their particle-steps into CPU time.
   std::vector<double> rates;
   for (const auto& r : rows)
@@ -389,7 +434,8 @@ int accuracy_command(const std::string& plan_path) {
                         {"reference", "each knob's rows are judged against its own reference row (the most careful value affordable "
                                       "here), all other knobs at the base preset"},
                         {"median_particle_steps_per_cpu_s", finite_or_null(rate)}, {"rows", out_rows}, {"fronts", fronts},
-                        {"front_loss", "|deviation| + its error"}, {"finite_size", finite}, {"claims", claims}, {"presets", marks}};
+                        {"front_loss", "|deviation| + its error"}, {"finite_size", finite}, {"claims", claims}, {"presets", marks},
+                        {"tolerance", tolerance}, {"supported", supported}};
   io::write_text_atomically(R / "accuracy.json", out.dump(1) + "\n");
 
   // ACCURACY.md
@@ -466,6 +512,20 @@ int accuracy_command(const std::string& plan_path) {
                         r.cpu_s / 60.0, std::fabs(dev[i.get<std::size_t>()][q]) + err[i.get<std::size_t>()][q]);
     }
     md += "\n";
+  }
+  if (!supported.empty()) {
+    md += "\n## The settings the front supports\n\nThe stated accuracy (`tolerance` in the spec): ";
+    for (const auto& [name, tol] : tolerance.items()) md += fmt::format("{} ≤ {:g}; ", display(name).second, tol.get<double>());
+    md += "a row is within it if |Δ| + its error is, for every one of them (a reference: its own error); "
+          "rows missing an error are unresolved.\n\n| knob | base preset | rows within | cheapest within | unresolved |\n|---|---|---|---|---|\n";
+    auto list = [](const nlohmann::json& l) {
+      std::string out;
+      for (const auto& x : l) out += (out.empty() ? "" : ", ") + x.get<std::string>();
+      return out.empty() ? std::string("—") : out;
+    };
+    for (const auto& k : supported)
+      md += fmt::format("| {} | {} | {} | **{}** | {} |\n", k.at("knob").get<std::string>(), k.at("base").is_string() ? k.at("base").get<std::string>() : "—",
+                        list(k.at("within")), k.at("cheapest").is_string() ? k.at("cheapest").get<std::string>() : "none", list(k.at("unresolved")));
   }
   md += "\n## Presets\n\nTheir CPU time for these observables (their own realisations), from their particle-steps at the rows' median rate "
         "of " + (std::isfinite(rate) ? fmt::format("{:.3g}", rate) : std::string("?")) + " particle-steps per CPU second:\n\n";

@@ -189,6 +189,8 @@ int accuracy_plan_command(const PlanArgs& a) {
 
   nlohmann::json top = {{"kind", "accuracy"}, {"spec", a.study}, {"title", acc.title}, {"base", acc.base}, {"results", R.string()},
                         {"realisations", acc.realisations}, {"presets", acc.presets}, {"reuse", a.reuse}};
+  top["tolerance"] = nlohmann::json::object();
+  for (const auto& [obs, tol] : acc.tolerance) top["tolerance"][obs] = tol;
   top["observables"] = nlohmann::json::array();
   for (const auto& o : acc.observables)
     top["observables"].push_back({{"name", o.name}, {"sweep", o.sweep}, {"H_over_Rs", o.sweep ? nlohmann::json() : nlohmann::json(o.h_over_rs)},

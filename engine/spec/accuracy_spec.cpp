@@ -112,7 +112,7 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
   s.source = name;
   const toml::table* a = root["accuracy"].as_table();
   if (!a) throw SpecError(name + ":1:1: an accuracy spec needs [accuracy] with title and base");
-  check_keys(*a, name, "[accuracy]", {"title", "base", "realisations", "presets"});
+  check_keys(*a, name, "[accuracy]", {"title", "base", "realisations", "presets", "tolerance"});
   if (!(*a)["title"] || !(*a)["base"]) throw SpecError(name + ":1:1: [accuracy] needs title and base (a preset name)");
   s.title = text_of(*(*a)["title"].node(), name, "accuracy.title");
   s.base = text_of(*(*a)["base"].node(), name, "accuracy.base");
@@ -127,6 +127,15 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
     for (const toml::node& p : *list) s.presets.push_back(text_of(p, name, "accuracy.presets"));
   }
 
+  if (const toml::node* n = (*a)["tolerance"].node()) {
+    const toml::table* t = n->as_table();
+    if (!t) fail(*n, name, "accuracy.tolerance: expected a table { observable = tolerance, ... }");
+    for (auto&& [key, v] : *t) {
+      if (!(v.is_floating_point() || v.is_integer()) || !(*v.value<double>() > 0.0))
+        fail(v, name, "accuracy.tolerance." + std::string(key.str()) + ": expected a number > 0");
+      s.tolerance.emplace_back(std::string(key.str()), *v.value<double>());
+    }
+  }
   const toml::array* observables = root["observable"].as_array();
   if (!observables || observables->empty()) throw SpecError(name + ":1:1: an accuracy spec needs [[observable]] entries");
   for (const toml::node& o : *observables) {
@@ -159,6 +168,11 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
     s.observables.push_back(ob);
   }
 
+  for (const auto& [obs, tol] : s.tolerance) {
+    bool known = false;
+    for (const auto& o : s.observables) known |= o.name == obs;
+    if (!known) throw SpecError(name + ":1:1: accuracy.tolerance names '" + obs + "', which is no [[observable]] of this spec");
+  }
   const toml::array* knobs = root["knob"].as_array();
   if (!knobs || knobs->empty()) throw SpecError(name + ":1:1: an accuracy spec needs [[knob]] entries");
   std::set<std::string> names;

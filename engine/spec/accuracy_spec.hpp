@@ -3,7 +3,8 @@
 // most careful value. Only the spec's shape is read here; the rows' cell specs are resolved (and so
 // validated) where the study is planned, and their errors located at the row's value.
 //
-//   [accuracy]   title, base (a preset name), realisations (of every row), presets (marked on the plot)
+//   [accuracy]   title, base (a preset name), realisations (of every row), presets (marked on the plot),
+//                tolerance = { observable = largest |deviation| + error, ... } (the accuracy asked for)
 //   [[observable]]  name (a pooled number of the ensembles, or "H_star_over_Rs"), H ("0.4R_s"; not for H*),
 //                paper, paper_error (the paper's value, compared with the finite-size extrapolation)
 //   [[knob]]     name, title, key (what a plain value sets), values = [v, ..., or { value, label, set,
@@ -49,6 +50,9 @@ struct AccuracySpec {
   std::string source, title, base;
   int realisations = 3;
   std::vector<std::string> presets;
+  // The accuracy a preset states: observable -> the largest |deviation| + its error it accepts. Per knob,
+  // the cheapest row within it for every observable is the setting the front supports.
+  std::vector<std::pair<std::string, double>> tolerance;
   std::vector<AccuracyObservable> observables;
   std::vector<AccuracyKnob> knobs;
 };
