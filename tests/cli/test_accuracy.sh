@@ -18,6 +18,7 @@ title = "tiny"
 base = "tiny"
 realisations = 2
 presets = ["tiny"]
+tolerance = { R_c_over_Rs = 10.0 }
 [[observable]]
 name = "R_c_over_Rs"
 H = "0.5R_s"
@@ -77,6 +78,10 @@ assert unstable["cpu_s"] is None
 assert j["finite_size"][0]["knob"] == "size" and "R_c_over_Rs" in j["finite_size"][0]["observables"]
 assert j["claims"][0]["verdict"] in ("holds", "fails"), j["claims"]
 assert "fronts" in j and "presets" in j
+# a tolerance no row can miss: every row with numbers and errors is within it, the cheapest is named
+sup = {k["knob"]: k for k in j["supported"]}
+assert set(sup) == {"size", "dt", "effects"}, sup
+assert sup["dt"]["base"] == "5e-4" and "0.05" not in sup["dt"]["within"], sup["dt"]
 print("accuracy.json shape ok")
 PY
 then ok; else bad "accuracy.json: $(cat "$tmp/py")"; fi
