@@ -279,9 +279,37 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   EXPECT_EQ(j.at("contact").at("k_n").get<double>(), 1.25e5);
   EXPECT_EQ(j.at("contact").at("mu_wall").get<double>(), 0.25);
   EXPECT_EQ(j.at("guard").at("max_speed").get<double>(), 12.5);
-  EXPECT_EQ(j.size(), 29u);  // top-level fields incl. the two nested objects
-  EXPECT_EQ(j.at("contact").size(), 7u);
+  EXPECT_EQ(j.size(), 32u);  // top-level fields incl. the two nested objects
+  EXPECT_EQ(j.at("contact").size(), 8u);
+  EXPECT_EQ(j.at("contact").at("tangential").get<std::string>(), "spring");
+  EXPECT_EQ(j.at("target_observable").get<std::string>(), "");
   EXPECT_EQ(j.at("guard").size(), 3u);
+  // Not averaged to a target, no settling cost recorded: absent, read back as such.
+  EXPECT_TRUE(d.target.observable.empty());
+  EXPECT_TRUE(std::isnan(d.settle_cpu_s));
+}
+
+// The costs and the target outcome a study reads back: cpu_s, processes, the pack's settling cost, /target.
+TEST_F(IoTest, RunFileRecordsCostsAndTheTargetOutcome) {
+  auto r = synthetic_result();
+  r.cpu_s = 12.25;
+  r.settle.wall_s = 3.5, r.settle.cpu_s = 3.25;
+  r.target = {"R_c_over_Rs", 0.005, 0.0045, true, 170.0, 42.0};
+  auto meta = synthetic_meta();
+  meta.processes = 4;
+  const fs::path path = dir_ / "costs.h5";
+  dem::io::write_run_file(path, r, meta);
+  const auto d = dem::io::read_run_file(path);
+  EXPECT_EQ(d.cpu_s, 12.25);
+  EXPECT_EQ(d.processes, 4);
+  EXPECT_EQ(d.settle_wall_s, 3.5);
+  EXPECT_EQ(d.settle_cpu_s, 3.25);
+  EXPECT_EQ(d.target.observable, "R_c_over_Rs");
+  EXPECT_EQ(d.target.target, 0.005);
+  EXPECT_EQ(d.target.reached, 0.0045);
+  EXPECT_TRUE(d.target.met);
+  EXPECT_EQ(d.target.averaged_time, 170.0);
+  EXPECT_EQ(d.target.extra_wall_s, 42.0);
 }
 
 TEST_F(IoTest, RunFileLayoutSeenThroughRawHdf5) {
