@@ -221,8 +221,10 @@ int accuracy_command(const std::string& plan_path) {
             else row.pack_cost_known = false;
           }
         } else if (!r.failure.empty()) {
-          row.status = "unstable";
-          if (row.diagnosis.empty()) row.diagnosis = r.failure;
+          // "unstable": the stability guard stopped it; "failed": anything else (a pack that did not settle)
+          const bool unstable = r.failure.find("became unstable") != std::string::npos;
+          if (unstable && row.status != "unstable") row.status = "unstable", row.diagnosis = r.failure;
+          else if (row.status == "ok" || row.status == "incomplete") row.status = "failed", row.diagnosis = r.failure;
         } else if (row.status == "ok") {
           row.status = "incomplete";
         }
@@ -427,8 +429,8 @@ int accuracy_command(const std::string& plan_path) {
     marks.push_back({{"name", m.at("name")}, {"realisations", m.at("realisations")}, {"split_radius", m.at("split_radius")},
                      {"estimated_cpu_s", finite_or_null(m.at("estimated_particle_steps").get<double>() / rate)}});
 
-  std::size_t complete = 0, unstable = 0;
-  for (const auto& r : rows) complete += r.status == "ok", unstable += r.status == "unstable";
+  std::size_t complete = 0, unstable = 0, failed = 0;
+  for (const auto& r : rows) complete += r.status == "ok", unstable += r.status == "unstable", failed += r.status == "failed";
   nlohmann::json out = {{"title", plan.at("title")}, {"spec", plan.at("spec")}, {"base", plan.at("base")},
                         {"code_revision", code_revision()}, {"observables", observables},
                         {"reference", "each knob's rows are judged against its own reference row (the most careful value affordable "
@@ -619,9 +621,10 @@ int accuracy_command(const std::string& plan_path) {
                          {"Source", plan.at("spec").get<std::string>()}});
   io::set_pdf_info(pdf, {{"Title", plan.at("title").get<std::string>()}, {"Creator", std::string("shear3d ") + code_revision()},
                          {"Subject", plan.at("spec").get<std::string>()}, {"Author", "shear3d"}});
-  fmt::print("accuracy: {} rows ({} with numbers, {} unstable, {} incomplete) -> {}\n", rows.size(), complete, unstable,
-             rows.size() - complete - unstable, (R / "ACCURACY.md").string());
-  return static_cast<int>(rows.size() - complete - unstable == 0 ? ExitCode::ok : ExitCode::failure);
+  const std::size_t incomplete = rows.size() - complete - unstable - failed;
+  fmt::print("accuracy: {} rows ({} with numbers, {} unstable, {} failed, {} incomplete) -> {}\n", rows.size(), complete, unstable, failed,
+             incomplete, (R / "ACCURACY.md").string());
+  return static_cast<int>(incomplete == 0 ? ExitCode::ok : ExitCode::failure);
 }
 
 }  // namespace dem::app
