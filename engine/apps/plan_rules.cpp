@@ -43,14 +43,25 @@ std::string ensemble_label(double h, double rs, const std::vector<std::string>& 
   return label;
 }
 
+// A failure the same physics would meet again (the guard stopped it, or a pack did not settle: the id is
+// the physics and the arithmetic) is not redone by a repeated make, which says so instead; removing the
+// failure file retries it. Other failures (I/O, a killed process) are retried.
+std::string skip_known_failure(const std::string& failure_file) {
+  return fmt::format("\t@if [ -f {0} ] && grep -q -e 'became unstable' -e 'did not settle' {0}; then echo \"{0}: failed before, the "
+                     "same physics fails again (remove it to retry): $$(head -n 1 {0})\"; exit 1; fi\n",
+                     failure_file);
+}
+
 std::string pack_rule(const std::string& pack_path, const std::string& spec_args, const std::string& pack_id) {
-  return fmt::format("{}:\n\t$(LAUNCH) $(SHEAR3D) pack {} --expect-id {} --out $@\n\n", pack_path, spec_args, pack_id);
+  return fmt::format("{}:\n{}\t$(LAUNCH) $(SHEAR3D) pack {} --expect-id {} --out $@\n\n", pack_path, skip_known_failure(pack_path + ".failed.txt"),
+                     spec_args, pack_id);
 }
 
 std::string run_rule(const std::string& run_dir, const std::string& pack_path, bool needs_pack, const std::string& spec_args,
                      const std::string& run_id, const std::string& packs_dir, const std::string& label) {
-  return fmt::format("{}/run.h5:{}\n\t$(LAUNCH) $(SHEAR3D) run {} --expect-id {} --packs {} --out {} --label {}\n\n", run_dir,
-                     needs_pack ? " | " + pack_path : "", spec_args, run_id, packs_dir, run_dir, sh(label));
+  return fmt::format("{}/run.h5:{}\n{}\t$(LAUNCH) $(SHEAR3D) run {} --expect-id {} --packs {} --out {} --label {}\n\n", run_dir,
+                     needs_pack ? " | " + pack_path : "", skip_known_failure(run_dir + "/run.failed.txt"), spec_args, run_id, packs_dir,
+                     run_dir, sh(label));
 }
 
 // The analysis is milliseconds: redone whenever the binary changes, never re-simulated for it.

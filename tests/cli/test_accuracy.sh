@@ -52,6 +52,9 @@ contains plan_rows "$tmp/out" "7 rows, 20 distinct runs"   # the base row (size 
 make -s -k -j2 -f "$R/plan.mk" packs >"$tmp/packs.log" 2>&1
 make -s -k -j2 -f "$R/plan.mk" ensembles >"$tmp/ens.log" 2>&1
 expect accuracy 0 "$bin" accuracy "$R/plan.json"
+# A repeated make does not redo what the guard stopped (the same physics fails again): it says so.
+make -k -f "$R/plan.mk" ensembles >"$tmp/again.log" 2>&1
+contains failure_not_redone "$tmp/again.log" "failed before, the same physics fails again"
 for f in accuracy.json ACCURACY.md accuracy.png accuracy.pdf; do [ -s "$R/$f" ] && ok || bad "no $f"; done
 if python3 - "$R/accuracy.json" >"$tmp/py" 2>&1 <<'PY'
 import json, math, sys
