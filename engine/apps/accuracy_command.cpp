@@ -579,19 +579,24 @@ int accuracy_command(const std::string& plan_path) {
   for (const auto& m : marks)
     if (m.at("estimated_cpu_s").is_number()) {
       const double x = m.at("estimated_cpu_s").get<double>() / 60.0;
-      if (x > 10.0 * xmax) beyond += fmt::format("{}{}: ~{:.0f}", beyond.empty() ? "" : ", ", m.at("name").get<std::string>(), x);
+      if (x > 10.0 * xmax) beyond += fmt::format("{}{} about {:.0f}", beyond.empty() ? "" : ", ", m.at("name").get<std::string>(), x);
       else xmin = std::min(xmin, x), xmax = std::max(xmax, x);
     }
   const fs::path dat = R / "accuracy.dat";
   io::write_text_atomically(dat, data);
   const int cols = nobs > 4 ? 3 : 2, lines = static_cast<int>((nobs + cols - 1) / cols);
-  std::string gp = fmt::format("set multiplot layout {},{} margins 0.06,0.98,0.07,0.86 spacing 0.07,0.11 title '{}: |deviation from "
-                               "the knob''s reference| against CPU time (base preset {}; error bars: combined standard errors; black: "
-                               "Pareto front of |dev| + err; dotted: presets)' font ',16'\n"
+  auto quoted = [](const std::string& t) {  // a gnuplot double-quoted string (its \n breaks the line)
+    std::string out;
+    for (const char c : t) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+    return out;
+  };
+  std::string gp = fmt::format("set multiplot layout {},{} margins 0.06,0.98,0.07,0.84 spacing 0.07,0.11 title \"{}: |deviation from "
+                               "the knob's reference| against CPU time\\n{{/*0.75 base preset {}; error bars: combined standard errors; "
+                               "black: the Pareto front of |dev| + err; dotted: presets at their estimated cost}}\" font ',16'\n"
                                "set logscale xy\nset grid lc rgb '#dddddd'\nset xrange [{}:{}]\nset format y '10^{{%L}}'\n"
                                "set xlabel 'CPU time of the row (core-minutes)'\n"
-                               "set key horizontal maxrows 1 at screen 0.5, screen 0.925 center font ',13' samplen 1.5 width 1\n",
-                               lines, cols, escape_gnuplot(plan.at("title").get<std::string>()), escape_gnuplot(plan.at("base").get<std::string>()),
+                               "set key horizontal maxrows 1 maxcols 12 at screen 0.5, screen 0.885 center center font ',13' samplen 1.5 width -1\n",
+                               lines, cols, quoted(plan.at("title").get<std::string>()), quoted(plan.at("base").get<std::string>()),
                                xmin / 1.5, xmax * 1.5);
   for (std::size_t q = 0; q < nobs; ++q) {
     gp += fmt::format("set ylabel '|{{/Symbol D}} {}|'\nunset arrow\nunset label\n", display(observables[q].at("name")).first);
@@ -605,7 +610,7 @@ int accuracy_command(const std::string& plan_path) {
       gp += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead dt 3 lc rgb '#888888'\nset label '{1}' at {0},graph {2} rotate by 90 right font ',10' tc rgb '#555555'\n",
                         x, escape_gnuplot(m.at("name").get<std::string>()), 0.97 - 0.25 * (mi++ % 2));
     }
-    if (!beyond.empty()) gp += fmt::format("set label 'off the axis: {} core-min' at graph 0.98, graph 0.04 right font ',10' tc rgb '#555555'\n", escape_gnuplot(beyond));
+    if (!beyond.empty()) gp += fmt::format("set label 'off the axis: {} core-min' at graph 0.98, graph 0.05 right font ',10' tc rgb '#555555'\n", escape_gnuplot(beyond));
     gp += "plot ";
     for (std::size_t k = 0; k < knob_names.size(); ++k)
       gp += fmt::format("'{}' index {} using 1:2:3 with yerrorbars pt {} ps 1.1 lc rgb '{}' title '{}', ", dat.string(), block[q][k],
