@@ -229,6 +229,10 @@ int accuracy_command(const std::string& plan_path) {
           row.status = "incomplete";
         }
       }
+      // Runs done but not pooled yet (the ensembles come after the runs): no numbers yet, not "none".
+      if (row.status == "ok")
+        for (const auto& e : rs.at("ensembles"))
+          if (!fs::exists(R / "ensemble" / (e.at("label").get<std::string>() + ".json"))) row.status = "incomplete";
       for (const auto& o : observables) row.values.push_back(row.status == "ok" ? observable_of(rs, o, R, heights) : Value{});
       rows.push_back(std::move(row));
     }
@@ -472,7 +476,7 @@ int accuracy_command(const std::string& plan_path) {
   for (const auto& r : rows)
     if (r.status != "ok")
       failures += fmt::format("- {} = {}: **{}**{}\n", r.knob->at("name").get<std::string>(), r.spec->at("label").get<std::string>(), r.status,
-                              r.diagnosis.empty() ? " (runs still to make: repeat `make accuracy` to resume)" : ": " + r.diagnosis);
+                              r.diagnosis.empty() ? " (runs or their pooling still to make: repeat `make accuracy` to resume)" : ": " + r.diagnosis);
   if (!failures.empty()) md += "\n## Rows without numbers\n\n" + failures;
   if (!finite.empty()) {
     md += "\n## Finite size\n\n";
