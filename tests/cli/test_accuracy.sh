@@ -91,24 +91,8 @@ then ok; else bad "accuracy.json: $(cat "$tmp/py")"; fi
 if grep -qi "nan" "$R/ACCURACY.md"; then bad "ACCURACY.md shows nan"; else ok; fi
 contains md_unstable "$R/ACCURACY.md" "**unstable**"
 # Another tree with a shared row: its finished runs are linked, not re-run.
-cat >"$tmp/acc2.toml" <<'TOML'
-[accuracy]
-title = "tiny 2"
-base = "tiny"
-realisations = 2
-[[observable]]
-name = "R_c_over_Rs"
-H = "0.5R_s"
-[[observable]]
-name = "omega0_over_Omega"
-H = "0.8R_s"
-[[knob]]
-name = "size"
-title = "R_s"
-key = "geometry.split_radius"
-values = [4, 5]
-reference = 5
-TOML
+# (the first spec's head and its size knob, without a tolerance)
+sed -n '1,/^extrapolate_to/p' "$tmp/acc.toml" | grep -v -e '^tolerance' -e '^extrapolate_to' >"$tmp/acc2.toml"
 expect reuse 0 "$bin" plan "$exp" --study "$tmp/acc2.toml" --results "$tmp/R2" --reuse "$R"
 contains reuse_linked "$tmp/out" "(8 done, 8 linked from"
 run=$(ls "$tmp/R2/runs" | head -1)
@@ -116,5 +100,5 @@ run=$(ls "$tmp/R2/runs" | head -1)
 # A bad override in a row is located at its value.
 sed -e "s/values = \\[4, 5\\]/values = [4, -5]/" -e "s/reference = 5/reference = -5/" "$tmp/acc2.toml" >"$tmp/bad.toml"
 expect bad_row 2 "$bin" plan "$exp" --study "$tmp/bad.toml" --results "$tmp/R3"
-contains bad_row_where "$tmp/err" "bad.toml:15:14: knob 'size', value '-5'"
+contains bad_row_where "$tmp/err" "bad.toml:16:14: knob 'size', value '-5'"
 finish
