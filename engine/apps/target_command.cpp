@@ -24,15 +24,9 @@ namespace dem::app {
 namespace fs = std::filesystem;
 
 int target_command(const std::string& plan_path, const std::string& target, bool needed_only) {
-  const auto eq = target.find('=');
-  const std::string name = eq == std::string::npos ? "" : spec::target_observable(target.substr(0, eq));
+  std::string name;
   double goal = 0.0;
-  if (!name.empty()) {
-    const char* b = target.c_str() + eq + 1;
-    const char* e = target.c_str() + target.size();
-    const auto r = std::from_chars(b, e, goal);
-    if (r.ec != std::errc() || r.ptr != e) goal = 0.0;
-  }
+  if (!spec::parse_target(target, name, goal)) name.clear();
   if (name.empty() || !(goal > 0.0))
     throw InputError("TARGET '" + target + "': expected <observable>=<standard error > 0>, e.g. R_c=0.01 (R_c, W, omega0, A, a, sigma)");
   const auto plan = nlohmann::json::parse(io::read_text(plan_path));

@@ -642,17 +642,10 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name, c
   c.cell.target_error = 0.0;
   if (!c.target_error.empty()) {
     const std::string at = applied.set_keys.count("protocol.target_error") ? applied.set_keys.at("protocol.target_error").where : name + ":1:1";
-    const auto eq = c.target_error.find('=');
     std::string names;
     for (const auto& [full, short_name] : kTargetNames) names += (names.empty() ? "" : ", ") + short_name;
-    const std::string observable = eq == std::string::npos ? "" : c.target_error.substr(0, eq);
-    for (const auto& [full, short_name] : kTargetNames)
-      if (observable == full || observable == short_name) c.cell.target_observable = full;
     double x = 0.0;
-    const char* b = eq == std::string::npos ? nullptr : c.target_error.c_str() + eq + 1;
-    const char* e = c.target_error.c_str() + c.target_error.size();
-    const auto res = b ? std::from_chars(b, e, x) : std::from_chars_result{e, std::errc::invalid_argument};
-    if (c.cell.target_observable.empty() || res.ec != std::errc() || res.ptr != e || !(x > 0.0) || !std::isfinite(x))
+    if (!parse_target(c.target_error, c.cell.target_observable, x))
       throw SpecError(at + ": protocol.target_error: expected \"<observable>=<error > 0>\" with one of " + names + ", got \"" +
                       c.target_error + "\"");
     c.cell.target_error = x;
@@ -690,6 +683,15 @@ ResolvedSpec load_cell_spec(const std::string& path, const std::vector<std::stri
   std::vector<SpecLayer> layers;
   for (const auto& p : presets) layers.push_back({read_text_file(p), p});
   return parse_cell_spec(read_text_file(path), path, overrides, layers);
+}
+
+bool parse_target(const std::string& text, std::string& observable, double& error) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) return false;
+  observable = target_observable(text.substr(0, eq));
+  const char* e = text.c_str() + text.size();
+  const auto r = std::from_chars(text.c_str() + eq + 1, e, error);
+  return !observable.empty() && r.ec == std::errc() && r.ptr == e && error > 0.0 && std::isfinite(error);
 }
 
 std::string target_observable(const std::string& name) {

@@ -56,6 +56,8 @@ ResolvedSpec parse_cell_spec(const std::string& text, const std::string& name,
 // The full name of an observable protocol.target_error (and a study's TARGET) may name: "R_c" or
 // "R_c_over_Rs" -> "R_c_over_Rs"; "" if it names none.
 std::string target_observable(const std::string& name);
+// "R_c=0.005" -> {"R_c_over_Rs", 0.005}; false if the text is no "<observable>=<number > 0>".
+bool parse_target(const std::string& text, std::string& observable, double& error);
 
 // The documentation of every key: section.key, unit, default, meaning (for `shear3d check --keys`).
 std::string describe_keys();
