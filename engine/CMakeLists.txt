@@ -86,7 +86,8 @@ target_link_libraries(shear3d_analysis PRIVATE Eigen3::Eigen)
 target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)
 
 # Spec parsing: the only library that includes the TOML parser.
-add_library(shear3d_spec STATIC spec/toml_support.cpp spec/cell_spec.cpp spec/figure_spec.cpp spec/study.cpp
+add_library(shear3d_spec STATIC spec/toml_support.cpp spec/cell_keys.cpp spec/cell_layers.cpp spec/cell_consistency.cpp
+            spec/cell_identity.cpp spec/cell_spec.cpp spec/figure_spec.cpp spec/study.cpp
                                  spec/accuracy_spec.cpp)
 target_link_libraries(shear3d_spec PUBLIC shear3d_physics PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(shear3d_spec PRIVATE -Wall -Wextra)

@@ -1,4 +1,6 @@
-// Reading a cell spec (TOML) into a CellConfig. The only place that knows TOML or spec key names.
+// Reading a cell spec (TOML) into a CellConfig. The spec library is the only place that knows TOML or spec
+// key names: the keys (cell_keys), reading layers (cell_layers), cross-key checks (cell_consistency), the
+// run and pack ids (cell_identity), and here the merge of base file, presets and overrides.
 //
 // Every problem is reported as "file:line:col: message" through SpecError (exit code 2): syntax errors,
 // unknown keys (with the nearest known key suggested), wrong types, out-of-range or inconsistent values.
