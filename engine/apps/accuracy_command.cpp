@@ -377,8 +377,11 @@ int accuracy_command(const std::string& plan_path) {
                       {"detail", detail}});
   }
 
-  // The settings the front supports: per knob, the rows whose |deviation| + error stays within the stated
-  // tolerance for every observable that has one (and a value), and the cheapest of them.
+  // The settings the front supports, per knob. Against the stated tolerance t of each observable, a row is
+  // within where |deviation| + error <= t (a reference: its own error), measurably outside where
+  // |deviation| - 2 error > t, and unresolved in between (its errors too large to tell). A row is
+  // supported if it is within on every observable with a tolerance; "not excluded" rows are outside on
+  // none (what a preset may take when the study cannot resolve an observable, said so per row).
   nlohmann::json supported = nlohmann::json::array();
   const nlohmann::json tolerance = plan.value("tolerance", nlohmann::json::object());
   // The base preset's row of a knob: the one that holds the runs of a row without overrides.
@@ -394,32 +397,43 @@ int accuracy_command(const std::string& plan_path) {
   };
   if (!tolerance.empty())
     for (const auto& knob : plan.at("knobs")) {
-      nlohmann::json within = nlohmann::json::array(), unresolved = nlohmann::json::array();
+      nlohmann::json within = nlohmann::json::array(), unresolved = nlohmann::json::object(),
+                     outside = nlohmann::json::object(), not_excluded = nlohmann::json::array();
       const Row* cheapest = nullptr;
+      const Row* cheapest_not_excluded = nullptr;
       const Row* base = nullptr;
       for (std::size_t i = 0; i < rows.size(); ++i) {
         const Row& r = rows[i];
         if (r.knob != &knob) continue;
         if (!base && holds_base(r)) base = &r;
         if (r.status != "ok") continue;
-        bool ok = true, resolved = true;
+        nlohmann::json open = nlohmann::json::array(), out = nlohmann::json::array();
         for (std::size_t q = 0; q < nobs; ++q) {
           const std::string name = observables[q].at("name").get<std::string>();
           if (!tolerance.contains(name)) continue;
+          const double tol = tolerance.at(name).get<double>();
           const bool ref = r.spec->at("reference").get<bool>();
-          const double loss = ref ? rows[i].values[q].error : std::fabs(dev[i][q]) + err[i][q];
-          if (!std::isfinite(loss)) { resolved = false; continue; }
-          ok &= loss <= tolerance.at(name).get<double>();
+          const double dev_q = ref ? 0.0 : std::fabs(dev[i][q]), err_q = ref ? rows[i].values[q].error : err[i][q];
+          if (!std::isfinite(dev_q) || !std::isfinite(err_q)) open.push_back(display(name).second);
+          else if (dev_q - 2.0 * err_q > tol) out.push_back(display(name).second);
+          else if (dev_q + err_q > tol) open.push_back(display(name).second);
         }
-        if (!resolved) unresolved.push_back(r.spec->at("label"));
-        if (ok && resolved) {
-          within.push_back(r.spec->at("label"));
+        const std::string label = r.spec->at("label").get<std::string>();
+        if (!out.empty()) outside[label] = out;
+        else {
+          not_excluded.push_back(label);
+          if (!cheapest_not_excluded || r.cpu_s < cheapest_not_excluded->cpu_s) cheapest_not_excluded = &r;
+        }
+        if (out.empty() && !open.empty()) unresolved[label] = open;
+        if (out.empty() && open.empty()) {
+          within.push_back(label);
           if (!cheapest || r.cpu_s < cheapest->cpu_s) cheapest = &r;
         }
       }
-      supported.push_back({{"knob", knob.at("name")}, {"within", within}, {"unresolved", unresolved},
-                           {"cheapest", cheapest ? nlohmann::json(cheapest->spec->at("label")) : nlohmann::json()},
-                           {"base", base ? nlohmann::json(base->spec->at("label")) : nlohmann::json()}});
+      auto name_of = [](const Row* r) { return r ? nlohmann::json(r->spec->at("label")) : nlohmann::json(); };
+      supported.push_back({{"knob", knob.at("name")}, {"within", within}, {"unresolved", unresolved}, {"outside", outside},
+                           {"not_excluded", not_excluded}, {"cheapest", name_of(cheapest)},
+                           {"cheapest_not_excluded", name_of(cheapest_not_excluded)}, {"base", name_of(base)}});
     }
 
   // The presets the plot marks: measured rates turn their particle-steps into CPU time.
@@ -522,16 +536,26 @@ int accuracy_command(const std::string& plan_path) {
   if (!supported.empty()) {
     md += "\n## The settings the front supports\n\nThe stated accuracy (`tolerance` in the spec): ";
     for (const auto& [name, tol] : tolerance.items()) md += fmt::format("{} ≤ {:g}; ", display(name).second, tol.get<double>());
-    md += "a row is within it if |Δ| + its error is, for every one of them (a reference: its own error); "
-          "rows missing an error are unresolved.\n\n| knob | base preset | rows within | cheapest within | unresolved |\n|---|---|---|---|---|\n";
+    md += "a row is **within** it if |Δ| + its error is, for every one of them (a reference: its own error); **outside** "
+          "where |Δ| − 2 errors exceeds it (named); **unresolved** otherwise (its errors too large to tell, named). "
+          "Not excluded: the rows outside on none.\n\n"
+          "| knob | base preset | within | cheapest within | unresolved (on) | outside (on) | cheapest not excluded |\n"
+          "|---|---|---|---|---|---|---|\n";
     auto list = [](const nlohmann::json& l) {
       std::string out;
       for (const auto& x : l) out += (out.empty() ? "" : ", ") + x.get<std::string>();
       return out.empty() ? std::string("—") : out;
     };
+    auto named = [&](const nlohmann::json& m) {
+      std::string out;
+      for (const auto& [row, on] : m.items()) out += (out.empty() ? "" : "; ") + row + " (" + list(on) + ")";
+      return out.empty() ? std::string("—") : out;
+    };
+    auto label = [](const nlohmann::json& x) { return x.is_string() ? x.get<std::string>() : std::string("none"); };
     for (const auto& k : supported)
-      md += fmt::format("| {} | {} | {} | **{}** | {} |\n", k.at("knob").get<std::string>(), k.at("base").is_string() ? k.at("base").get<std::string>() : "—",
-                        list(k.at("within")), k.at("cheapest").is_string() ? k.at("cheapest").get<std::string>() : "none", list(k.at("unresolved")));
+      md += fmt::format("| {} | {} | {} | **{}** | {} | {} | {} |\n", k.at("knob").get<std::string>(),
+                        k.at("base").is_string() ? k.at("base").get<std::string>() : "—", list(k.at("within")), label(k.at("cheapest")),
+                        named(k.at("unresolved")), named(k.at("outside")), label(k.at("cheapest_not_excluded")));
   }
   md += "\n## Presets\n\nTheir CPU time for these observables (their own realisations), from their particle-steps at the rows' median rate "
         "of " + (std::isfinite(rate) ? fmt::format("{:.3g}", rate) : std::string("?")) + " particle-steps per CPU second:\n\n";
