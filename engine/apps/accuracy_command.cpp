@@ -44,6 +44,7 @@ struct RunRecord {
   bool estimated = false;  // resumed or without cpu_s: the cost from its particle-steps and measured rate
   std::string pack_id;
   double pack_cpu_s = NAN;
+  bool shared = false;     // its run.h5 is hard-linked into another results tree (reused, not run here)
 };
 
 std::string first_line(const std::string& s) {
@@ -70,6 +71,7 @@ RunRecord read_record(const nlohmann::json& run, const fs::path& R) {
       r.wall_s = d.wall_s, r.cpu_s = d.cpu_s * static_cast<double>(std::max<std::int64_t>(1, d.processes));
     }
     r.pack_cpu_s = d.settle_cpu_s;
+    r.shared = fs::hard_link_count(dir / "run.h5") > 1;
   } else if (fs::exists(dir / "run.failed.txt")) {
     r.failure = first_line(io::read_text(dir / "run.failed.txt"));
   } else if (!r.pack_id.empty() && fs::exists(R / "packs" / (r.pack_id + ".h5.failed.txt"))) {
@@ -193,6 +195,27 @@ int accuracy_command(const std::string& plan_path) {
 
   std::map<std::string, RunRecord> records;
   for (const auto& run : plan.at("runs")) records[run.at("id").get<std::string>()] = read_record(run, R);
+
+  // The whole study: its distinct runs and packs as recorded, and the part other results trees share.
+  nlohmann::json study = {{"runs", records.size()}};
+  {
+    double cpu = 0, wall = 0, steps = 0, shared_cpu = 0, pack_cpu = 0;
+    std::size_t done = 0, shared = 0, packs_unknown = 0;
+    std::set<std::string> packs;
+    for (const auto& [id, r] : records) {
+      if (!r.done) continue;
+      ++done, cpu += r.cpu_s, wall += r.wall_s, steps += r.particle_steps;
+      if (r.shared) ++shared, shared_cpu += r.cpu_s;
+      if (!r.pack_id.empty() && packs.insert(r.pack_id).second) {
+        if (std::isfinite(r.pack_cpu_s)) pack_cpu += r.pack_cpu_s;
+        else ++packs_unknown;
+      }
+    }
+    study.update({{"runs_done", done}, {"cpu_s", finite_or_null(cpu)}, {"wall_s", finite_or_null(wall)},
+                  {"particle_steps", finite_or_null(steps)}, {"runs_shared_with_other_trees", shared},
+                  {"cpu_s_shared_with_other_trees", finite_or_null(shared_cpu)}, {"packs", packs.size()},
+                  {"pack_cpu_s", finite_or_null(pack_cpu)}, {"packs_cost_unknown", packs_unknown}});
+  }
 
   // Per row: status, cost, the observables.
   struct Row {
@@ -455,7 +478,7 @@ int accuracy_command(const std::string& plan_path) {
                                       "here), all other knobs at the base preset"},
                         {"median_particle_steps_per_cpu_s", finite_or_null(rate)}, {"rows", out_rows}, {"fronts", fronts},
                         {"front_loss", "|deviation| + its error"}, {"finite_size", finite}, {"claims", claims}, {"presets", marks},
-                        {"tolerance", tolerance}, {"supported", supported}};
+                        {"tolerance", tolerance}, {"supported", supported}, {"study", study}};
   io::write_text_atomically(R / "accuracy.json", out.dump(1) + "\n");
 
   // ACCURACY.md
@@ -465,6 +488,15 @@ int accuracy_command(const std::string& plan_path) {
                                "(packs' settling apart).\n\n",
                                plan.at("title").get<std::string>(), code_revision(), plan.at("spec").get<std::string>(),
                                plan.at("base").get<std::string>());
+  {
+    auto hours = [](const nlohmann::json& x) { return x.is_number() ? fmt::format("{:.2f}", x.get<double>() / 3600.0) : std::string("?"); };
+    md += fmt::format("The whole study: {} of {} distinct runs done, {} CPU h as recorded ({} CPU h of them, {} runs, shared with other "
+                      "results trees and reused, not run here), plus {} packs settling for {} CPU h{}.\n\n",
+                      study.at("runs_done").get<std::size_t>(), study.at("runs").get<std::size_t>(), hours(study.at("cpu_s")),
+                      hours(study.at("cpu_s_shared_with_other_trees")), study.at("runs_shared_with_other_trees").get<std::size_t>(),
+                      study.at("packs").get<std::size_t>(), hours(study.at("pack_cpu_s")),
+                      study.at("packs_cost_unknown").get<std::size_t>() ? fmt::format(" ({} of unknown cost)", study.at("packs_cost_unknown").get<std::size_t>()) : "");
+  }
   md += "| knob | value | n | CPU min | ";
   for (const auto& o : observables) md += display(o.at("name")).second + " (Δ) | ";
   md += "\n|---|---|---|---|";

@@ -81,6 +81,8 @@ assert unstable["cpu_s"] is None
 assert j["finite_size"][0]["knob"] == "size" and "R_c_over_Rs" in j["finite_size"][0]["observables"]
 assert j["claims"][0]["verdict"] in ("holds", "fails"), j["claims"]
 assert "fronts" in j and "presets" in j
+st = j["study"]
+assert st["runs"] >= st["runs_done"] > 0 and st["cpu_s"] > 0 and st["packs"] > 0, st
 # a tolerance no row can miss: every row with numbers and errors is within it, the cheapest is named
 sup = {k["knob"]: k for k in j["supported"]}
 assert set(sup) == {"size", "dt", "effects"}, sup
