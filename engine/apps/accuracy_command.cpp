@@ -459,6 +459,43 @@ int accuracy_command(const std::string& plan_path) {
                            {"cheapest_not_excluded", name_of(cheapest_not_excluded)}, {"base", name_of(base)}});
     }
 
+  // What refining each knob buys: from the base preset's row to the knob's reference, the worst error a
+  // row's 1-sigma allows (|deviation| + the row's own error; the reference: its own error) falls by
+  // `gain`, in units of the stated tolerance, for `extra` CPU hours (the two rows' recorded costs). The
+  // knob buying the most accuracy per CPU hour is the one with the largest gain / extra over the
+  // observables; a gain within the errors (|deviation| < 2 combined errors) buys nothing measurable.
+  nlohmann::json refinement = nlohmann::json::array();
+  const Row* best_row = nullptr;
+  double best_rate = -1;
+  std::string best_knob, best_obs;
+  for (const auto& k : supported) {
+    const Row *base = nullptr, *ref = nullptr;
+    std::size_t base_i = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].knob->at("name") != k.at("knob")) continue;
+      if (rows[i].spec->at("reference").get<bool>()) ref = &rows[i];
+      if (k.at("base").is_string() && rows[i].spec->at("label") == k.at("base")) base = &rows[i], base_i = i;
+    }
+    if (!base || !ref || base == ref || base->status != "ok" || ref->status != "ok") continue;
+    const double extra_h = (ref->cpu_s - base->cpu_s) / 3600.0;
+    nlohmann::json per = nlohmann::json::object();
+    for (std::size_t q = 0; q < nobs; ++q) {
+      const std::string name = observables[q].at("name").get<std::string>();
+      if (!tolerance.contains(name)) continue;
+      const double tol = tolerance.at(name).get<double>();
+      const double gain = (std::fabs(dev[base_i][q]) + base->values[q].error - ref->values[q].error) / tol;
+      const bool measurable = std::fabs(dev[base_i][q]) >= 2.0 * err[base_i][q];
+      if (!std::isfinite(gain)) continue;
+      per[name] = {{"gain_in_tolerances", gain}, {"measurable", measurable},
+                   {"gain_per_cpu_hour", extra_h > 0 ? nlohmann::json(gain / extra_h) : nlohmann::json()}};
+      if (measurable && extra_h > 0 && gain / extra_h > best_rate) best_rate = gain / extra_h, best_row = ref, best_knob = k.at("knob"), best_obs = name;
+    }
+    refinement.push_back({{"knob", k.at("knob")}, {"from", k.at("base")}, {"to", ref->spec->at("label")},
+                          {"extra_cpu_h", finite_or_null(extra_h)}, {"observables", per}});
+  }
+  const nlohmann::json best = best_row ? nlohmann::json{{"knob", best_knob}, {"observable", best_obs}, {"gain_per_cpu_hour", best_rate}}
+                                       : nlohmann::json();
+
   // The presets the plot marks: measured rates turn their particle-steps into CPU time.
   std::vector<double> rates;
   for (const auto& r : rows)
@@ -478,7 +515,8 @@ int accuracy_command(const std::string& plan_path) {
                                       "here), all other knobs at the base preset"},
                         {"median_particle_steps_per_cpu_s", finite_or_null(rate)}, {"rows", out_rows}, {"fronts", fronts},
                         {"front_loss", "|deviation| + its error"}, {"finite_size", finite}, {"claims", claims}, {"presets", marks},
-                        {"tolerance", tolerance}, {"supported", supported}, {"study", study}};
+                        {"tolerance", tolerance}, {"supported", supported}, {"study", study},
+                        {"refinement", refinement}, {"most_accuracy_per_cpu_hour", best}};
   io::write_text_atomically(R / "accuracy.json", out.dump(1) + "\n");
 
   // ACCURACY.md
@@ -588,6 +626,33 @@ int accuracy_command(const std::string& plan_path) {
       md += fmt::format("| {} | {} | {} | **{}** | {} | {} | {} |\n", k.at("knob").get<std::string>(),
                         k.at("base").is_string() ? k.at("base").get<std::string>() : "—", list(k.at("within")), label(k.at("cheapest")),
                         named(k.at("unresolved")), named(k.at("outside")), label(k.at("cheapest_not_excluded")));
+  }
+  if (!refinement.empty()) {
+    md += "\n## What refining each knob buys\n\nFrom the base preset's row to the knob's reference: the extra CPU time of the "
+          "row, and per observable how far the worst error its 1σ allows (|Δ| + its own error) falls, in units of the stated "
+          "tolerance (negative: the reference's own error is the larger); `(n.s.)`: |Δ| below two combined errors, nothing "
+          "measurable bought.\n\n| knob | from → to | extra CPU h | ";
+    std::vector<std::string> names;
+    for (const auto& [name, tol] : tolerance.items()) names.push_back(name), md += display(name).second + " | ";
+    md += "\n|---|---|---|";
+    for (std::size_t q = 0; q < names.size(); ++q) md += "---|";
+    md += "\n";
+    for (const auto& r : refinement) {
+      md += fmt::format("| {} | {} → {} | {} | ", r.at("knob").get<std::string>(), r.at("from").get<std::string>(), r.at("to").get<std::string>(),
+                        r.at("extra_cpu_h").is_number() ? fmt::format("{:+.2f}", r.at("extra_cpu_h").get<double>()) : "?");
+      for (const auto& name : names) {
+        const auto& o = r.at("observables");
+        md += o.contains(name) ? fmt::format("{:+.2f}{}", o.at(name).at("gain_in_tolerances").get<double>(),
+                                             o.at(name).at("measurable").get<bool>() ? "" : " (n.s.)")
+                               : std::string("—");
+        md += " | ";
+      }
+      md += "\n";
+    }
+    md += best.is_null() ? "\nNo knob buys a measurable gain at these errors.\n"
+                         : fmt::format("\nMost accuracy per CPU hour: **{}** ({} by {:.2g} tolerances per CPU hour).\n",
+                                       best.at("knob").get<std::string>(), display(best.at("observable").get<std::string>()).second,
+                                       best.at("gain_per_cpu_hour").get<double>());
   }
   md += "\n## Presets\n\nTheir CPU time for these observables (their own realisations), from their particle-steps at the rows' median rate "
         "of " + (std::isfinite(rate) ? fmt::format("{:.3g}", rate) : std::string("?")) + " particle-steps per CPU second:\n\n";
