@@ -434,6 +434,8 @@ int accuracy_command(const std::string& plan_path) {
         for (std::size_t q = 0; q < nobs; ++q) {
           const std::string name = observables[q].at("name").get<std::string>();
           if (!tolerance.contains(name)) continue;
+          // H* comes from a row's sweep: a row without one does not measure it (not unresolved).
+          if (name == "H_star_over_Rs" && !r.spec->at("sweep").get<bool>()) continue;
           const double tol = tolerance.at(name).get<double>();
           const bool ref = r.spec->at("reference").get<bool>();
           const double dev_q = ref ? 0.0 : std::fabs(dev[i][q]), err_q = ref ? rows[i].values[q].error : err[i][q];
@@ -717,7 +719,7 @@ int accuracy_command(const std::string& plan_path) {
   };
   std::string gp = fmt::format("set multiplot layout {},{} margins 0.06,0.98,0.07,0.84 spacing 0.07,0.11 title \"{}: |deviation from "
                                "the knob's reference| against CPU time\\n{{/*0.75 base preset {}; error bars: combined standard errors; "
-                               "black: the Pareto front of |dev| + err; dotted: presets at their estimated cost}}\" font ',16'\n"
+                               "black: the Pareto front of |dev| + err; red dashed: the stated tolerance; dotted: presets at their estimated cost}}\" font ',16'\n"
                                "set logscale xy\nset grid lc rgb '#dddddd'\nset xrange [{}:{}]\nset format y '10^{{%L}}'\n"
                                "set xlabel 'CPU time of the row (core-minutes)'\n"
                                "set key horizontal maxrows 1 maxcols 12 at screen 0.5, screen 0.885 center center font ',13' samplen 1.5 width -1\n",
@@ -725,8 +727,16 @@ int accuracy_command(const std::string& plan_path) {
                                xmin / 1.5, xmax * 1.5);
   for (std::size_t q = 0; q < nobs; ++q) {
     gp += fmt::format("set ylabel '|{{/Symbol D}} {}|'\nunset arrow\nunset label\n", display(observables[q].at("name")).first);
-    if (std::isfinite(ymin[q])) gp += fmt::format("set yrange [{}:{}]\n", ymin[q] / 3.0, ymax[q] * 2.0);
+    // The stated tolerance as a dashed line, inside the y range.
+    const std::string name = observables[q].at("name").get<std::string>();
+    const double tol = tolerance.contains(name) ? tolerance.at(name).get<double>() : NAN;
+    double lo = ymin[q] / 3.0, hi = ymax[q] * 2.0;
+    if (std::isfinite(tol) && std::isfinite(ymin[q])) lo = std::min(lo, tol / 2.0), hi = std::max(hi, tol * 2.0);
+    if (std::isfinite(ymin[q])) gp += fmt::format("set yrange [{}:{}]\n", lo, hi);
     else gp += "set yrange [1e-3:1]\nset label 'no deviation measured' at graph 0.5, graph 0.5 center\n";
+    if (std::isfinite(tol))
+      gp += fmt::format("set arrow from graph 0,first {0} to graph 1,first {0} nohead dt 2 lw 1.2 lc rgb '#cc0000'\n"
+                        "set label 'tolerance {0:g}' at graph 0.02,first {1} left font ',10' tc rgb '#cc0000'\n", tol, tol * 1.15);
     int mi = 0;
     for (const auto& m : marks) {
       if (!m.at("estimated_cpu_s").is_number()) continue;
