@@ -61,7 +61,9 @@ RunRecord read_record(const nlohmann::json& run, const fs::path& R) {
     const io::RunFileData d = io::read_run_file(dir / "run.h5");
     const auto cfg = nlohmann::json::parse(d.config_json);
     const double dt = cfg.at("dt").get<double>();
-    const double steps = std::round(cfg.at("transient_time").get<double>() / dt) + std::round(cfg.at("average_time").get<double>() / dt);
+    // A run averaging to a target error averaged as long as it needed (/target), not average_time.
+    const double averaged = d.target.observable.empty() ? cfg.at("average_time").get<double>() : d.target.averaged_time;
+    const double steps = std::round(cfg.at("transient_time").get<double>() / dt) + std::round(averaged / dt);
     r.particle_steps = steps * static_cast<double>(d.packing.mobile + d.packing.frozen);
     r.done = true;
     if (d.resumed_from_step >= 0 || !std::isfinite(d.cpu_s)) {
