@@ -228,11 +228,25 @@ int accuracy_command(const std::string& plan_path) {
     bool estimated = false, pack_cost_known = true;
     std::size_t runs = 0, done = 0;
     std::vector<Value> values;
+    // The runs at the observables' own heights (0.4 and 0.9 R_s, say), without the rest of a sweep that
+    // only H* needs: what a row's headline numbers cost, so that rows with and without a sweep compare.
+    double headline_cpu_s = 0;
+    // What observable q cost: the whole row for a sweep observable (H*), the headline runs otherwise.
+    double cost_s(const nlohmann::json& obs) const { return obs.at("sweep").get<bool>() ? cpu_s : headline_cpu_s; }
   };
+  std::set<std::string> headline_labels;  // the plan's heights (ensemble labels) some observable reads
+  for (const auto& h : heights)
+    for (const auto& o : observables)
+      if (!o.at("sweep").get<bool>() && std::fabs(h.at("H_over_Rs").get<double>() - o.at("H_over_Rs").get<double>()) < 1e-9)
+        headline_labels.insert(h.at("label").get<std::string>());
+  std::set<std::string> headline_runs;
+  for (const auto& h : heights)
+    if (headline_labels.count(h.at("label").get<std::string>()))
+      for (const auto& id : h.at("runs")) headline_runs.insert(id.get<std::string>());
   std::vector<Row> rows;
   for (const auto& knob : plan.at("knobs"))
     for (const auto& rs : knob.at("rows")) {
-      Row row{&knob, &rs, "ok", "", 0, 0, 0, 0, false, true, 0, 0, {}};
+      Row row{&knob, &rs, "ok", "", 0, 0, 0, 0, false, true, 0, 0, {}, 0};
       std::set<std::string> packs;
       for (const auto& id : rs.at("runs")) {
         const RunRecord& r = records.at(id.get<std::string>());
@@ -240,6 +254,7 @@ int accuracy_command(const std::string& plan_path) {
         if (r.done) {
           ++row.done;
           row.cpu_s += r.cpu_s, row.wall_s += r.wall_s, row.particle_steps += r.particle_steps;
+          if (headline_runs.count(id.get<std::string>())) row.headline_cpu_s += r.cpu_s;
           row.estimated |= r.estimated;
           if (!r.pack_id.empty() && packs.insert(r.pack_id).second) {
             if (std::isfinite(r.pack_cpu_s)) row.pack_cpu_s += r.pack_cpu_s;
@@ -281,6 +296,7 @@ int accuracy_command(const std::string& plan_path) {
                         {"status", r.status}, {"diagnosis", r.diagnosis.empty() ? nlohmann::json() : nlohmann::json(r.diagnosis)}};
     const bool ok = r.status == "ok";
     j["cpu_s"] = ok ? finite_or_null(r.cpu_s) : nlohmann::json();
+    j["headline_cpu_s"] = ok ? finite_or_null(r.headline_cpu_s) : nlohmann::json();
     j["wall_s"] = ok ? finite_or_null(r.wall_s) : nlohmann::json();
     j["cpu_s_per_realisation"] = ok ? finite_or_null(r.cpu_s / reals) : nlohmann::json();
     j["wall_s_per_realisation"] = ok ? finite_or_null(r.wall_s / reals) : nlohmann::json();
@@ -312,7 +328,7 @@ int accuracy_command(const std::string& plan_path) {
     std::vector<double> cost, loss;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const bool ref = rows[i].spec->at("reference").get<bool>();
-      cost.push_back(rows[i].status == "ok" && std::isfinite(dev[i][q]) && std::isfinite(err[i][q]) && !ref ? rows[i].cpu_s : NAN);
+      cost.push_back(rows[i].status == "ok" && std::isfinite(dev[i][q]) && std::isfinite(err[i][q]) && !ref ? rows[i].cost_s(observables[q]) : NAN);
       loss.push_back(std::fabs(dev[i][q]) + err[i][q]);
     }
     nlohmann::json f = nlohmann::json::array();
@@ -405,8 +421,9 @@ int accuracy_command(const std::string& plan_path) {
   // The settings the front supports, per knob. Against the stated tolerance t of each observable, a row is
   // within where |deviation| + error <= t (a reference: its own error), measurably outside where
   // |deviation| - 2 error > t, and unresolved in between (its errors too large to tell). A row is
-  // supported if it is within on every observable with a tolerance; "not excluded" rows are outside on
-  // none (what a preset may take when the study cannot resolve an observable, said so per row).
+  // supported if it is within on every observable with a tolerance. Where the study cannot resolve an
+  // observable, a preset may still take a row that is *consistent* with the reference: outside on none and
+  // measurably different (|deviation| > 2 combined errors) on none.
   nlohmann::json supported = nlohmann::json::array();
   const nlohmann::json tolerance = plan.value("tolerance", nlohmann::json::object());
   // The base preset's row of a knob: the one that holds the runs of a row without overrides.
@@ -423,16 +440,17 @@ int accuracy_command(const std::string& plan_path) {
   if (!tolerance.empty())
     for (const auto& knob : plan.at("knobs")) {
       nlohmann::json within = nlohmann::json::array(), unresolved = nlohmann::json::object(),
-                     outside = nlohmann::json::object(), not_excluded = nlohmann::json::array();
+                     outside = nlohmann::json::object(), different = nlohmann::json::object(),
+                     consistent = nlohmann::json::array();
       const Row* cheapest = nullptr;
-      const Row* cheapest_not_excluded = nullptr;
+      const Row* cheapest_consistent = nullptr;
       const Row* base = nullptr;
       for (std::size_t i = 0; i < rows.size(); ++i) {
         const Row& r = rows[i];
         if (r.knob != &knob) continue;
         if (!base && holds_base(r)) base = &r;
         if (r.status != "ok") continue;
-        nlohmann::json open = nlohmann::json::array(), out = nlohmann::json::array();
+        nlohmann::json open = nlohmann::json::array(), out = nlohmann::json::array(), apart = nlohmann::json::array();
         for (std::size_t q = 0; q < nobs; ++q) {
           const std::string name = observables[q].at("name").get<std::string>();
           if (!tolerance.contains(name)) continue;
@@ -441,26 +459,28 @@ int accuracy_command(const std::string& plan_path) {
           const double tol = tolerance.at(name).get<double>();
           const bool ref = r.spec->at("reference").get<bool>();
           const double dev_q = ref ? 0.0 : std::fabs(dev[i][q]), err_q = ref ? rows[i].values[q].error : err[i][q];
+          if (std::isfinite(dev_q) && std::isfinite(err_q) && dev_q > 2.0 * err_q) apart.push_back(display(name).second);
           if (!std::isfinite(dev_q) || !std::isfinite(err_q)) open.push_back(display(name).second);
           else if (dev_q - 2.0 * err_q > tol) out.push_back(display(name).second);
           else if (dev_q + err_q > tol) open.push_back(display(name).second);
         }
         const std::string label = r.spec->at("label").get<std::string>();
         if (!out.empty()) outside[label] = out;
-        else {
-          not_excluded.push_back(label);
-          if (!cheapest_not_excluded || r.cpu_s < cheapest_not_excluded->cpu_s) cheapest_not_excluded = &r;
+        if (!apart.empty()) different[label] = apart;
+        if (out.empty() && apart.empty()) {
+          consistent.push_back(label);
+          if (!cheapest_consistent || r.headline_cpu_s < cheapest_consistent->headline_cpu_s) cheapest_consistent = &r;
         }
         if (out.empty() && !open.empty()) unresolved[label] = open;
         if (out.empty() && open.empty()) {
           within.push_back(label);
-          if (!cheapest || r.cpu_s < cheapest->cpu_s) cheapest = &r;
+          if (!cheapest || r.headline_cpu_s < cheapest->headline_cpu_s) cheapest = &r;
         }
       }
       auto name_of = [](const Row* r) { return r ? nlohmann::json(r->spec->at("label")) : nlohmann::json(); };
       supported.push_back({{"knob", knob.at("name")}, {"within", within}, {"unresolved", unresolved}, {"outside", outside},
-                           {"not_excluded", not_excluded}, {"cheapest", name_of(cheapest)},
-                           {"cheapest_not_excluded", name_of(cheapest_not_excluded)}, {"base", name_of(base)}});
+                           {"different", different}, {"consistent", consistent}, {"cheapest", name_of(cheapest)},
+                           {"cheapest_consistent", name_of(cheapest_consistent)}, {"base", name_of(base)}});
     }
 
   // What refining each knob buys: from the base preset's row to the knob's reference, the worst error a
@@ -481,7 +501,7 @@ int accuracy_command(const std::string& plan_path) {
       if (k.at("base").is_string() && rows[i].spec->at("label") == k.at("base")) base = &rows[i], base_i = i;
     }
     if (!base || !ref || base == ref || base->status != "ok" || ref->status != "ok") continue;
-    const double extra_h = (ref->cpu_s - base->cpu_s) / 3600.0;
+    const double extra_h = (ref->headline_cpu_s - base->headline_cpu_s) / 3600.0;  // the headline runs'
     nlohmann::json per = nlohmann::json::object();
     for (std::size_t q = 0; q < nobs; ++q) {
       const std::string name = observables[q].at("name").get<std::string>();
@@ -490,9 +510,10 @@ int accuracy_command(const std::string& plan_path) {
       const double gain = (std::fabs(dev[base_i][q]) + base->values[q].error - ref->values[q].error) / tol;
       const bool measurable = std::fabs(dev[base_i][q]) >= 2.0 * err[base_i][q];
       if (!std::isfinite(gain)) continue;
-      per[name] = {{"gain_in_tolerances", gain}, {"measurable", measurable},
-                   {"gain_per_cpu_hour", extra_h > 0 ? nlohmann::json(gain / extra_h) : nlohmann::json()}};
-      if (measurable && extra_h > 0 && gain / extra_h > best_rate) best_rate = gain / extra_h, best_row = ref, best_knob = k.at("knob"), best_obs = name;
+      const double extra_q = (ref->cost_s(observables[q]) - base->cost_s(observables[q])) / 3600.0;  // H*: the sweeps'
+      per[name] = {{"gain_in_tolerances", gain}, {"measurable", measurable}, {"extra_cpu_h", finite_or_null(extra_q)},
+                   {"gain_per_cpu_hour", extra_q > 0 ? nlohmann::json(gain / extra_q) : nlohmann::json()}};
+      if (measurable && extra_q > 0 && gain / extra_q > best_rate) best_rate = gain / extra_q, best_row = ref, best_knob = k.at("knob"), best_obs = name;
     }
     refinement.push_back({{"knob", k.at("knob")}, {"from", k.at("base")}, {"to", ref->spec->at("label")},
                           {"extra_cpu_h", finite_or_null(extra_h)}, {"observables", per}});
@@ -526,8 +547,8 @@ int accuracy_command(const std::string& plan_path) {
   // ACCURACY.md
   std::string md = fmt::format("# {}\n\nGenerated by `shear3d accuracy` ({}) from `{}` (base preset `{}`); every number is the mean "
                                "over a row's realisations ± its standard error (their spread, floored at the mean within-run error / √n), Δ its deviation from the knob's "
-                               "reference row (⋆) ± the combined error. CPU time: the row's runs as recorded in their run.h5 "
-                               "(packs' settling apart).\n\n",
+                               "reference row (⋆) ± the combined error. CPU time: the row's runs at the observables' heights as recorded "
+                               "in their run.h5 (packs' settling apart); a row with a sweep (for H*) costs the sweep's in all.\n\n",
                                plan.at("title").get<std::string>(), code_revision(), plan.at("spec").get<std::string>(),
                                plan.at("base").get<std::string>());
   {
@@ -548,7 +569,10 @@ int accuracy_command(const std::string& plan_path) {
     const Row& r = rows[i];
     md += fmt::format("| {} | {}{} | {} | {} | ", r.knob->at("name").get<std::string>(), r.spec->at("label").get<std::string>(),
                       r.spec->at("reference").get<bool>() ? " ⋆" : "", r.spec->at("realisations").get<int>(),
-                      r.status != "ok" ? r.status : std::isfinite(r.cpu_s) ? fmt::format("{:.3g}{}", r.cpu_s / 60.0, r.estimated ? "~" : "") : "?");
+                      r.status != "ok"            ? r.status
+                      : !std::isfinite(r.cpu_s)   ? std::string("?")
+                      : r.spec->at("sweep").get<bool>() ? fmt::format("{:.3g}{} (sweep {:.3g})", r.headline_cpu_s / 60.0, r.estimated ? "~" : "", r.cpu_s / 60.0)
+                                                  : fmt::format("{:.3g}{}", r.cpu_s / 60.0, r.estimated ? "~" : ""));
     for (std::size_t q = 0; q < nobs; ++q) {
       const Value& v = r.values[q];
       if (r.status != "ok") md += "— | ";
@@ -603,7 +627,7 @@ int accuracy_command(const std::string& plan_path) {
     for (const auto& i : fronts[observables[q].at("name").get<std::string>()]) {
       const Row& r = rows[i.get<std::size_t>()];
       md += fmt::format(" {} = {} ({:.3g} min, |Δ| + err {:.3f});", r.knob->at("name").get<std::string>(), r.spec->at("label").get<std::string>(),
-                        r.cpu_s / 60.0, std::fabs(dev[i.get<std::size_t>()][q]) + err[i.get<std::size_t>()][q]);
+                        r.cost_s(observables[q]) / 60.0, std::fabs(dev[i.get<std::size_t>()][q]) + err[i.get<std::size_t>()][q]);
     }
     md += "\n";
   }
@@ -612,9 +636,9 @@ int accuracy_command(const std::string& plan_path) {
     for (const auto& [name, tol] : tolerance.items()) md += fmt::format("{} ≤ {:g}; ", display(name).second, tol.get<double>());
     md += "a row is **within** it if |Δ| + its error is, for every one of them (a reference: its own error); **outside** "
           "where |Δ| − 2 errors exceeds it (named); **unresolved** otherwise (its errors too large to tell, named). "
-          "Not excluded: the rows outside on none.\n\n"
-          "| knob | base preset | within | cheapest within | unresolved (on) | outside (on) | cheapest not excluded |\n"
-          "|---|---|---|---|---|---|---|\n";
+          "**Different**: |Δ| above two combined errors (named). Consistent with the reference: outside and different on none.\n\n"
+          "| knob | base preset | within | cheapest within | unresolved (on) | outside (on) | different (on) | cheapest consistent |\n"
+          "|---|---|---|---|---|---|---|---|\n";
     auto list = [](const nlohmann::json& l) {
       std::string out;
       for (const auto& x : l) out += (out.empty() ? "" : ", ") + x.get<std::string>();
@@ -627,9 +651,9 @@ int accuracy_command(const std::string& plan_path) {
     };
     auto label = [](const nlohmann::json& x) { return x.is_string() ? x.get<std::string>() : std::string("none"); };
     for (const auto& k : supported)
-      md += fmt::format("| {} | {} | {} | **{}** | {} | {} | {} |\n", k.at("knob").get<std::string>(),
+      md += fmt::format("| {} | {} | {} | **{}** | {} | {} | {} | **{}** |\n", k.at("knob").get<std::string>(),
                         k.at("base").is_string() ? k.at("base").get<std::string>() : "—", list(k.at("within")), label(k.at("cheapest")),
-                        named(k.at("unresolved")), named(k.at("outside")), label(k.at("cheapest_not_excluded")));
+                        named(k.at("unresolved")), named(k.at("outside")), named(k.at("different")), label(k.at("cheapest_consistent")));
   }
   if (!refinement.empty()) {
     md += "\n## What refining each knob buys\n\nFrom the base preset's row to the knob's reference: the extra CPU time of the "
@@ -682,7 +706,7 @@ int accuracy_command(const std::string& plan_path) {
       int points = 0;
       for (std::size_t i = 0; i < rows.size(); ++i) {
         if (rows[i].knob->at("name") != knob_names[k] || !std::isfinite(dev[i][q]) || rows[i].spec->at("reference").get<bool>()) continue;
-        const double x = rows[i].cpu_s / 60.0, y = std::fabs(dev[i][q]);
+        const double x = rows[i].cost_s(observables[q]) / 60.0, y = std::fabs(dev[i][q]);
         if (!(y > 0) || !(x > 0)) continue;
         data += fmt::format("{} {} {}\n", x, y, err[i][q]);
         ymin[q] = std::min(ymin[q], y), ymax[q] = std::max(ymax[q], y + (std::isfinite(err[i][q]) ? err[i][q] : 0.0));
@@ -696,7 +720,7 @@ int accuracy_command(const std::string& plan_path) {
     data += fmt::format("# front {}\n", observables[q].at("name").get<std::string>());
     for (const auto& i : fronts[observables[q].at("name").get<std::string>()]) {
       const std::size_t r = i.get<std::size_t>();
-      data += fmt::format("{} {}\n", rows[r].cpu_s / 60.0, std::fabs(dev[r][q]) + err[r][q]);
+      data += fmt::format("{} {}\n", rows[r].cost_s(observables[q]) / 60.0, std::fabs(dev[r][q]) + err[r][q]);
     }
     if (fronts[observables[q].at("name").get<std::string>()].empty()) data += "nan nan\n";
     data += "\n\n";

@@ -89,7 +89,7 @@ assert "dt" in ref and ref["dt"]["from"] == "5e-4" and ref["dt"]["extra_cpu_h"] 
 sup = {k["knob"]: k for k in j["supported"]}
 assert set(sup) == {"size", "dt", "effects"}, sup
 assert sup["dt"]["base"] == "5e-4" and "0.05" not in sup["dt"]["within"], sup["dt"]
-assert not sup["dt"]["outside"] and "0.05" not in sup["dt"]["not_excluded"] and sup["dt"]["cheapest_not_excluded"], sup["dt"]
+assert not sup["dt"]["outside"] and "0.05" not in sup["dt"]["consistent"] and sup["dt"]["cheapest_consistent"], sup["dt"]
 print("accuracy.json shape ok")
 PY
 then ok; else bad "accuracy.json: $(cat "$tmp/py")"; fi
