@@ -279,16 +279,20 @@ int accuracy_command(const std::string& plan_path) {
 
   // Deviations from each knob's reference row.
   const std::size_t nobs = observables.size();
-  auto reference_of = [&](const Row& r) -> const Row* {
+  // The row a row's observable is judged against: the knob's reference, or for H* (a sweep observable)
+  // its sweep reference, the most careful row with a sweep (the same row unless the spec names another).
+  auto row_marked = [&](const Row& r, const char* key) -> const Row* {
     for (const auto& o : rows)
-      if (o.knob == r.knob && o.spec->at("reference").get<bool>()) return &o;
+      if (o.knob == r.knob && o.spec->value(key, o.spec->at("reference").get<bool>())) return &o;
     return nullptr;
+  };
+  auto reference_of = [&](const Row& r, const nlohmann::json& obs) {
+    return row_marked(r, obs.at("sweep").get<bool>() ? "sweep_reference" : "reference");
   };
   nlohmann::json out_rows = nlohmann::json::array();
   std::vector<std::vector<double>> dev(rows.size(), std::vector<double>(nobs, NAN)), err = dev;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
-    const Row* ref = reference_of(r);
     const double reals = r.spec->at("realisations").get<int>();
     nlohmann::json j = {{"knob", r.knob->at("name")}, {"knob_title", r.knob->at("title")}, {"value", r.spec->at("label")},
                         {"overrides", r.spec->at("overrides")}, {"preset", r.spec->at("preset")}, {"reference", r.spec->at("reference")},
@@ -308,6 +312,7 @@ int accuracy_command(const std::string& plan_path) {
       const Value& v = r.values[q];
       nlohmann::json o = {{"mean", finite_or_null(v.mean)}, {"sem", finite_or_null(v.sem)}, {"error", finite_or_null(v.error)},
                           {"n", v.n}, {"within", finite_or_null(v.within)}};
+      const Row* ref = reference_of(r, observables[q]);
       if (ref && ok && ref->status == "ok") {
         const auto [d, e] = deviation(v, ref->values[q]);
         dev[i][q] = d, err[i][q] = e;
@@ -327,7 +332,7 @@ int accuracy_command(const std::string& plan_path) {
   for (std::size_t q = 0; q < nobs; ++q) {
     std::vector<double> cost, loss;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      const bool ref = rows[i].spec->at("reference").get<bool>();
+      const bool ref = reference_of(rows[i], observables[q]) == &rows[i];
       cost.push_back(rows[i].status == "ok" && std::isfinite(dev[i][q]) && std::isfinite(err[i][q]) && !ref ? rows[i].cost_s(observables[q]) : NAN);
       loss.push_back(std::fabs(dev[i][q]) + err[i][q]);
     }
@@ -385,14 +390,16 @@ int accuracy_command(const std::string& plan_path) {
         detail += fmt::format("{}: {}; ", rows[i].spec->at("label").get<std::string>(), rows[i].status);
         continue;
       }
-      const Row* ref = reference_of(rows[i]);
+      const Row* ref = row_marked(rows[i], "reference");
       if (!ref || ref->status != "ok") {
         judged = false;
         detail += "the reference row has no numbers; ";
         break;
       }
       for (std::size_t q = 0; q < nobs; ++q) {
-        const double r = ref->values[q].mean, d = dev[i][q], e = err[i][q];
+        const Row* ref_q = reference_of(rows[i], observables[q]);
+        if (!ref_q || ref_q->status != "ok") continue;  // H* without a sweep reference: not part of the claim
+        const double r = ref_q->values[q].mean, d = dev[i][q], e = err[i][q];
         if (!std::isfinite(d)) {
           // A number the reference has and this row lacks (its fits failed): nothing to compare.
           if (std::isfinite(r)) undetermined = true, detail += fmt::format("{} {}: no value; ", rows[i].spec->at("label").get<std::string>(),
@@ -457,7 +464,7 @@ int accuracy_command(const std::string& plan_path) {
           // H* comes from a row's sweep: a row without one does not measure it (not unresolved).
           if (name == "H_star_over_Rs" && !r.spec->at("sweep").get<bool>()) continue;
           const double tol = tolerance.at(name).get<double>();
-          const bool ref = r.spec->at("reference").get<bool>();
+          const bool ref = reference_of(r, observables[q]) == &r;
           const double dev_q = ref ? 0.0 : std::fabs(dev[i][q]), err_q = ref ? rows[i].values[q].error : err[i][q];
           if (std::isfinite(dev_q) && std::isfinite(err_q) && dev_q > 2.0 * err_q) apart.push_back(display(name).second);
           if (!std::isfinite(dev_q) || !std::isfinite(err_q)) open.push_back(display(name).second);
@@ -568,7 +575,10 @@ int accuracy_command(const std::string& plan_path) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     md += fmt::format("| {} | {}{} | {} | {} | ", r.knob->at("name").get<std::string>(), r.spec->at("label").get<std::string>(),
-                      r.spec->at("reference").get<bool>() ? " ⋆" : "", r.spec->at("realisations").get<int>(),
+                      r.spec->at("reference").get<bool>()                    ? " ⋆"
+                      : r.spec->value("sweep_reference", false)              ? " (⋆ for H*)"
+                                                                             : "",
+                      r.spec->at("realisations").get<int>(),
                       r.status != "ok"            ? r.status
                       : !std::isfinite(r.cpu_s)   ? std::string("?")
                       : r.spec->at("sweep").get<bool>() ? fmt::format("{:.3g}{} (sweep {:.3g})", r.headline_cpu_s / 60.0, r.estimated ? "~" : "", r.cpu_s / 60.0)
@@ -577,7 +587,7 @@ int accuracy_command(const std::string& plan_path) {
       const Value& v = r.values[q];
       if (r.status != "ok") md += "— | ";
       else if (!std::isfinite(v.mean)) md += "— | ";
-      else if (r.spec->at("reference").get<bool>()) md += pm(v.mean, v.error) + " | ";
+      else if (reference_of(r, observables[q]) == &r) md += pm(v.mean, v.error) + " | ";
       else md += pm(v.mean, v.error) + " (" + (std::isfinite(dev[i][q]) ? (dev[i][q] >= 0 ? "+" : "") + pm(dev[i][q], err[i][q]) : "—") + ") | ";
     }
     md += "\n";
@@ -705,7 +715,7 @@ int accuracy_command(const std::string& plan_path) {
       data += fmt::format("# {} {}\n", observables[q].at("name").get<std::string>(), knob_names[k]);
       int points = 0;
       for (std::size_t i = 0; i < rows.size(); ++i) {
-        if (rows[i].knob->at("name") != knob_names[k] || !std::isfinite(dev[i][q]) || rows[i].spec->at("reference").get<bool>()) continue;
+        if (rows[i].knob->at("name") != knob_names[k] || !std::isfinite(dev[i][q]) || reference_of(rows[i], observables[q]) == &rows[i]) continue;
         const double x = rows[i].cost_s(observables[q]) / 60.0, y = std::fabs(dev[i][q]);
         if (!(y > 0) || !(x > 0)) continue;
         data += fmt::format("{} {} {}\n", x, y, err[i][q]);

@@ -99,7 +99,7 @@ int accuracy_plan_command(const PlanArgs& a) {
       }
       const double rs = study.base.config.split_radius;
       nlohmann::json rj = {{"label", row.label}, {"overrides", row.overrides}, {"preset", row.preset}, {"reference", row.reference},
-                           {"sweep", row.sweep}, {"where", row.where}, {"realisations", study.realisations},
+                           {"sweep", row.sweep}, {"sweep_reference", row.sweep_reference}, {"where", row.where}, {"realisations", study.realisations},
                            {"split_radius", rs}, {"runs", nlohmann::json::array()}, {"ensembles", nlohmann::json::array()}};
       double steps = 0.0;
       for (const auto& r : study.runs) {

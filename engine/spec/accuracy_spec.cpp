@@ -179,7 +179,8 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
   for (const toml::node& k : *knobs) {
     const toml::table* t = k.as_table();
     if (!t) fail(k, name, "[[knob]] must be a table");
-    check_keys(*t, name, "[[knob]]", {"name", "title", "key", "values", "reference", "sweep", "extrapolate_to", "claim", "claim_tolerance"});
+    check_keys(*t, name, "[[knob]]", {"name", "title", "key", "values", "reference", "sweep", "sweep_reference", "extrapolate_to", "claim",
+                                              "claim_tolerance"});
     AccuracyKnob knob;
     if (!(*t)["name"] || !(*t)["title"] || !(*t)["values"] || !(*t)["reference"])
       fail(k, name, "[[knob]] needs name, title, values and reference");
@@ -197,6 +198,15 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
       const toml::array* list = sw->as_array();
       if (!list) fail(*sw, name, "knob.sweep: expected a list of the values (or labels) whose rows run the whole sweep");
       for (const toml::node& v : *list) row_named(knob.rows, v, name, knob.name).sweep = true;
+    }
+    // H* needs a sweep: where the most careful row has none (8 realisations of every height are not
+    // affordable), the knob names the most careful row that has one.
+    if (const toml::node* sr = (*t)["sweep_reference"].node()) {
+      AccuracyRowSpec& row = row_named(knob.rows, *sr, name, knob.name);
+      if (!row.sweep) fail(*sr, name, "knob.sweep_reference: '" + row.label + "' is not one of the knob's sweep rows");
+      row.sweep_reference = true;
+    } else {
+      for (auto& row : knob.rows) row.sweep_reference = row.reference;
     }
     if (const toml::node* e = (*t)["extrapolate_to"].node()) {
       if (!(e->is_floating_point() || e->is_integer()) || !(*e->value<double>() > 0.0))

@@ -9,7 +9,8 @@
 //                paper, paper_error (the paper's value, compared with the finite-size extrapolation)
 //   [[knob]]     name, title, key (what a plain value sets), values = [v, ..., or { value, label, set,
 //                preset }], reference (a value or label), sweep (values or labels whose rows run
-//                every height of the base sweep, for H*), extrapolate_to (R_s in d: the finite-size fit
+//                every height of the base sweep, for H*), sweep_reference (the row H* is judged against
+//                when the reference has no sweep; one of sweep), extrapolate_to (R_s in d: the finite-size fit
 //                a + b/R_s), claim + claim_tolerance (a paper's statement the rows judge)
 #pragma once
 
@@ -24,6 +25,7 @@ struct AccuracyRowSpec {
   std::string preset;                  // an extra preset layer for this row ("" none)
   bool sweep = false;                  // runs every height of its sweep (H* is measured)
   bool reference = false;              // the knob's most careful value: the others are judged against it
+  bool sweep_reference = false;        // the row H* is judged against (the reference, or the knob's sweep_reference)
   std::string where;                   // file:line:col of the value (errors of its overrides point here)
 };
 

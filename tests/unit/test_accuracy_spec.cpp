@@ -25,7 +25,8 @@ std::string error_of(const std::string& text) {
 TEST(AccuracySpec, ReadsRowsReferencesAndSweeps) {
   const auto s = spec::parse_accuracy_spec(
       kHead + "[[knob]]\nname = \"dt\"\ntitle = \"time step\"\nkey = \"integration.dt\"\nvalues = [2.5e-4, 5e-4, "
-              "{ value = 3e-3, set = [\"integration.check_dt=false\"] }]\nreference = 2.5e-4\nsweep = [5e-4]\n"
+              "{ value = 3e-3, set = [\"integration.check_dt=false\"] }]\nreference = 2.5e-4\nsweep = [5e-4, 3e-3]\n"
+              "sweep_reference = 5e-4\n"
               "[[knob]]\nname = \"effects\"\ntitle = \"e\"\nvalues = [{ label = \"all\" }, { label = \"Hooke\", set = "
               "[\"contact.normal_law=hooke\"], preset = \"x\" }]\nreference = \"all\"\nclaim = \"c\"\nclaim_tolerance = 0.2\n"
               "[[knob]]\nname = \"size\"\ntitle = \"R_s\"\nkey = \"geometry.split_radius\"\nvalues = [6, 8]\nreference = 8\n"
@@ -45,6 +46,11 @@ TEST(AccuracySpec, ReadsRowsReferencesAndSweeps) {
   EXPECT_FALSE(dt[1].reference);
   EXPECT_EQ(dt[1].label, "5e-4");  // the exponent without its padding zero
   EXPECT_TRUE(dt[1].sweep);
+  // H* is judged against the named sweep row, the rest against the reference; without the key: the reference.
+  EXPECT_TRUE(dt[1].sweep_reference);
+  EXPECT_FALSE(dt[0].sweep_reference);
+  EXPECT_FALSE(dt[2].sweep_reference);
+  EXPECT_TRUE(s.knobs[2].rows[1].sweep_reference);
   EXPECT_EQ(dt[2].overrides, (std::vector<std::string>{"integration.dt=0.003", "integration.check_dt=false"}));
   EXPECT_EQ(dt[2].where, "acc.toml:15:25");
   const auto& e = s.knobs[1];
@@ -65,6 +71,7 @@ TEST(AccuracySpec, EveryErrorIsLocated) {
       {kHead + knob + "reference = 1e-4\nrefrence = 1\n", "acc.toml:17:1", "did you mean 'reference'"},
       {kHead + knob + "reference = 2e-4\n", "acc.toml:16:13", "no value or label '2e-4'"},
       {kHead + knob + "reference = 1e-4\nsweep = [3e-4]\n", "acc.toml:17:10", "no value or label"},
+      {kHead + knob + "reference = 1e-4\nsweep = [5e-4]\nsweep_reference = 1e-4\n", "acc.toml:18:19", "not one of the knob's sweep rows"},
       {kHead + "[[knob]]\nname = \"dt\"\ntitle = \"t\"\nvalues = [1e-4]\nreference = 1e-4\n", "acc.toml:14:11", "has no key"},
       {kHead + "[[knob]]\nname = \"Dt\"\ntitle = \"t\"\nkey = \"k\"\nvalues = [1]\nreference = 1\n", "acc.toml:12:8", "lower-case"},
       {kHead + knob + "reference = 1e-4\nclaim = \"x\"\n", "acc.toml:17:9", "needs claim_tolerance"},
