@@ -537,7 +537,8 @@ int accuracy_command(const std::string& plan_path) {
   nlohmann::json marks = nlohmann::json::array();
   for (const auto& m : plan.at("preset_marks"))
     marks.push_back({{"name", m.at("name")}, {"realisations", m.at("realisations")}, {"split_radius", m.at("split_radius")},
-                     {"estimated_cpu_s", finite_or_null(m.at("estimated_particle_steps").get<double>() / rate)}});
+                     {"estimated_cpu_s", finite_or_null(m.at("estimated_particle_steps").get<double>() / rate)},
+                     {"estimated_sweep_cpu_s", finite_or_null(m.value("estimated_sweep_particle_steps", NAN) / rate)}});
 
   std::size_t complete = 0, unstable = 0, failed = 0;
   for (const auto& r : rows) complete += r.status == "ok", unstable += r.status == "unstable", failed += r.status == "failed";
@@ -737,14 +738,16 @@ int accuracy_command(const std::string& plan_path) {
     ++nblock;
   }
   if (!std::isfinite(xmin)) xmin = 0.1, xmax = 10;
-  // Presets within a decade of the rows are drawn at their cost; costlier ones are named at the right edge.
-  std::string beyond;
+  // Presets within a decade of the rows are drawn at their cost (for H*: their sweep's); costlier ones are
+  // named at the right edge.
+  auto mark_x = [](const nlohmann::json& m, bool sweep) {
+    const auto& x = m.at(sweep ? "estimated_sweep_cpu_s" : "estimated_cpu_s");
+    return x.is_number() ? x.get<double>() / 60.0 : NAN;
+  };
+  const double row_xmax = xmax;
   for (const auto& m : marks)
-    if (m.at("estimated_cpu_s").is_number()) {
-      const double x = m.at("estimated_cpu_s").get<double>() / 60.0;
-      if (x > 10.0 * xmax) beyond += fmt::format("{}{} about {:.0f}", beyond.empty() ? "" : ", ", m.at("name").get<std::string>(), x);
-      else xmin = std::min(xmin, x), xmax = std::max(xmax, x);
-    }
+    for (const bool sweep : {false, true})
+      if (const double x = mark_x(m, sweep); std::isfinite(x) && x <= 10.0 * row_xmax) xmin = std::min(xmin, x), xmax = std::max(xmax, x);
   const fs::path dat = R / "accuracy.dat";
   io::write_text_atomically(dat, data);
   const int cols = nobs > 4 ? 3 : 2, lines = static_cast<int>((nobs + cols - 1) / cols);
@@ -753,7 +756,7 @@ int accuracy_command(const std::string& plan_path) {
     for (const char c : t) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
     return out;
   };
-  std::string gp = fmt::format("set multiplot layout {},{} margins 0.06,0.98,0.07,0.84 spacing 0.07,0.11 title \"{}: |deviation from "
+  std::string gp = fmt::format("set multiplot layout {},{} margins 0.06,0.98,0.07,0.815 spacing 0.07,0.13 title \"{}: |deviation from "
                                "the knob's reference| against CPU time\\n{{/*0.75 base preset {}; error bars: combined standard errors; "
                                "black: the Pareto front of |dev| + err; red dashed: the stated tolerance; dotted: presets at their estimated cost}}\" font ',16'\n"
                                "set logscale xy\nset grid lc rgb '#dddddd'\nset xrange [{}:{}]\nset format y '10^{{%L}}'\n"
@@ -774,12 +777,17 @@ int accuracy_command(const std::string& plan_path) {
       gp += fmt::format("set arrow from graph 0,first {0} to graph 1,first {0} nohead dt 2 lw 1.2 lc rgb '#cc0000'\n"
                         "set label 'tolerance {0:g}' at graph 0.02,first {1} left font ',10' tc rgb '#cc0000'\n", tol, tol * 1.15);
     int mi = 0;
+    std::string beyond;
     for (const auto& m : marks) {
-      if (!m.at("estimated_cpu_s").is_number()) continue;
-      const double x = m.at("estimated_cpu_s").get<double>() / 60.0;
-      if (x > xmax * 1.5) continue;
-      gp += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead dt 3 lc rgb '#888888'\nset label '{1}' at {0},graph {2} rotate by 90 right font ',10' tc rgb '#555555'\n",
-                        x, escape_gnuplot(m.at("name").get<std::string>()), 0.97 - 0.25 * (mi++ % 2));
+      const double x = mark_x(m, observables[q].at("sweep").get<bool>());
+      if (!std::isfinite(x)) continue;
+      if (x > xmax * 1.5) {
+        beyond += fmt::format("{}{} about {:.0f}", beyond.empty() ? "" : ", ", m.at("name").get<std::string>(), x);
+        continue;
+      }
+      // named just above the frame, clear of the data
+      gp += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead dt 3 lc rgb '#888888'\nset label '{1}' at {0},graph 1 offset 0,{2} center font ',10' tc rgb '#555555'\n",
+                        x, escape_gnuplot(m.at("name").get<std::string>()), 0.5 + 0.8 * (mi++ % 2));
     }
     if (!beyond.empty()) gp += fmt::format("set label 'off the axis: {} core-min' at graph 0.98, graph 0.05 right font ',10' tc rgb '#555555'\n", escape_gnuplot(beyond));
     gp += "plot ";

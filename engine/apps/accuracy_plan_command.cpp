@@ -223,8 +223,15 @@ int accuracy_plan_command(const PlanArgs& a) {
       }(), layers);
       steps += estimate_cost(h.config).driven_particle_steps * p.realisations;
     }
-    top["preset_marks"].push_back({{"name", name}, {"estimated_particle_steps", steps}, {"realisations", p.realisations},
-                                   {"split_radius", p.config.split_radius}});
+    // and for H*, its whole sweep
+    double sweep_steps = 0.0;
+    for (const double H : p.sweep_heights) {
+      auto v = a.overrides;
+      v.push_back("geometry.fill_height=" + exact(H));
+      sweep_steps += estimate_cost(spec::load_cell_spec(cell, v, layers).config).driven_particle_steps * p.realisations;
+    }
+    top["preset_marks"].push_back({{"name", name}, {"estimated_particle_steps", steps}, {"estimated_sweep_particle_steps", sweep_steps},
+                                   {"realisations", p.realisations}, {"split_radius", p.config.split_radius}});
   }
   io::write_text_if_changed(R / "plan.json", top.dump(1) + "\n");
   io::write_text_if_changed(R / "plan.mk", mk);
