@@ -496,9 +496,10 @@ int accuracy_command(const std::string& plan_path) {
   // knob buying the most accuracy per CPU hour is the one with the largest gain / extra over the
   // observables; a gain within the errors (|deviation| < 2 combined errors) buys nothing measurable.
   nlohmann::json refinement = nlohmann::json::array();
-  const Row* best_row = nullptr;
-  double best_rate = -1;
-  std::string best_knob, best_obs;
+  // The best measurable gain per CPU hour, and the best of all (also those within the errors).
+  const Row *best_row = nullptr, *any_row = nullptr;
+  double best_rate = -1, any_rate = -1;
+  std::string best_knob, best_obs, any_knob, any_obs;
   for (const auto& k : supported) {
     const Row *base = nullptr, *ref = nullptr;
     std::size_t base_i = 0;
@@ -521,10 +522,13 @@ int accuracy_command(const std::string& plan_path) {
       per[name] = {{"gain_in_tolerances", gain}, {"measurable", measurable}, {"extra_cpu_h", finite_or_null(extra_q)},
                    {"gain_per_cpu_hour", extra_q > 0 ? nlohmann::json(gain / extra_q) : nlohmann::json()}};
       if (measurable && extra_q > 0 && gain / extra_q > best_rate) best_rate = gain / extra_q, best_row = ref, best_knob = k.at("knob"), best_obs = name;
+      if (extra_q > 0 && gain / extra_q > any_rate) any_rate = gain / extra_q, any_row = ref, any_knob = k.at("knob"), any_obs = name;
     }
     refinement.push_back({{"knob", k.at("knob")}, {"from", k.at("base")}, {"to", ref->spec->at("label")},
                           {"extra_cpu_h", finite_or_null(extra_h)}, {"observables", per}});
   }
+  const nlohmann::json best_any = any_row ? nlohmann::json{{"knob", any_knob}, {"observable", any_obs}, {"gain_per_cpu_hour", any_rate}}
+                                          : nlohmann::json();
   const nlohmann::json best = best_row ? nlohmann::json{{"knob", best_knob}, {"observable", best_obs}, {"gain_per_cpu_hour", best_rate}}
                                        : nlohmann::json();
 
@@ -549,7 +553,8 @@ int accuracy_command(const std::string& plan_path) {
                         {"median_particle_steps_per_cpu_s", finite_or_null(rate)}, {"rows", out_rows}, {"fronts", fronts},
                         {"front_loss", "|deviation| + its error"}, {"finite_size", finite}, {"claims", claims}, {"presets", marks},
                         {"tolerance", tolerance}, {"supported", supported}, {"study", study},
-                        {"refinement", refinement}, {"most_accuracy_per_cpu_hour", best}};
+                        {"refinement", refinement}, {"most_accuracy_per_cpu_hour", best},
+                        {"most_accuracy_per_cpu_hour_any", best_any}};
   io::write_text_atomically(R / "accuracy.json", out.dump(1) + "\n");
 
   // ACCURACY.md
@@ -688,7 +693,12 @@ int accuracy_command(const std::string& plan_path) {
       }
       md += "\n";
     }
-    md += best.is_null() ? "\nNo knob buys a measurable gain at these errors.\n"
+    md += best.is_null() ? (best_any.is_null() ? std::string("\nNo knob buys a measurable gain at these errors.\n")
+                                               : fmt::format("\nNo knob buys a measurable gain at these errors; the largest gain per CPU hour, "
+                                                             "within the errors: {} ({} by {:.2g} tolerances per CPU hour).\n",
+                                                             best_any.at("knob").get<std::string>(),
+                                                             display(best_any.at("observable").get<std::string>()).second,
+                                                             best_any.at("gain_per_cpu_hour").get<double>()))
                          : fmt::format("\nMost accuracy per CPU hour: **{}** ({} by {:.2g} tolerances per CPU hour).\n",
                                        best.at("knob").get<std::string>(), display(best.at("observable").get<std::string>()).second,
                                        best.at("gain_per_cpu_hour").get<double>());

@@ -85,6 +85,7 @@ st = j["study"]
 assert st["runs"] >= st["runs_done"] > 0 and st["cpu_s"] > 0 and st["packs"] > 0, st
 ref = {r["knob"]: r for r in j["refinement"]}
 assert "dt" in ref and ref["dt"]["from"] == "5e-4" and ref["dt"]["extra_cpu_h"] > 0 and "most_accuracy_per_cpu_hour" in j, j["refinement"]
+assert j["most_accuracy_per_cpu_hour_any"] is None or j["most_accuracy_per_cpu_hour_any"]["gain_per_cpu_hour"] >= (j["most_accuracy_per_cpu_hour"] or {"gain_per_cpu_hour": 0})["gain_per_cpu_hour"], j
 # a tolerance no row can miss: every row with numbers and errors is within it, the cheapest is named
 sup = {k["knob"]: k for k in j["supported"]}
 assert set(sup) == {"size", "dt", "effects"}, sup
