@@ -4,6 +4,7 @@
 // for T = double (one contact) and T = Lanes (a batch of contacts, core/lanes.hpp).
 #pragma once
 
+#include "contact/contact_energy.hpp"
 #include "contact/normal_damping.hpp"
 #include "contact/normal_law.hpp"
 #include "contact/pair_kinematics.hpp"
@@ -23,19 +24,26 @@ struct ContactLaw {
   Tangential tangential;
 
   // Force on i for the contact `k`. `shear` is the contact's Delta s_t (untouched without friction).
-  template <class T>
-  [[gnu::always_inline]] ContactForce<T> evaluate(const PairKinematics<T>& k, Vec3T<T>& shear, double dt) const {
+  // With a ContactEnergy tally (T = double), the contact's energy flows are added to it.
+  template <class T, class Tally = NoEnergyTally>
+  [[gnu::always_inline]] ContactForce<T> evaluate(const PairKinematics<T>& k, Vec3T<T>& shear, double dt,
+                                                  Tally* tally = nullptr) const {
     const T scale = normal.scale(k.overlap_ratio);
     T fn = normal.k_n * k.overlap;
-    if constexpr (Damping::active) fn -= damping.force(k.m_eff, k.v_n);
+    if constexpr (Tally::active) tally->elastic_normal += Normal::energy_factor * fn * k.overlap * scale;
+    if constexpr (Damping::active) {
+      fn -= damping.force(k.m_eff, k.v_n);
+      if constexpr (Tally::active) tally->damping_power += scale * damping.force(k.m_eff, k.v_n) * k.v_n;
+    }
     fn *= scale;
     ContactForce<T> out{fn * k.n, {}};
     if constexpr (Tangential::active) {
-      out.tangential = tangential.evaluate(k, scale, fn, shear, dt);
+      out.tangential = tangential.evaluate(k, scale, fn, shear, dt, tally);
       out.force += out.tangential;
     }
     (void)shear;
     (void)dt;
+    (void)tally;
     return out;
   }
 };

@@ -9,6 +9,8 @@ namespace dem::contact {
 
 struct HertzNormal {
   static constexpr const char* name = "hertz";
+  // Elastic energy k_n delta^2 f(delta/d) times this: the integral of k_n delta^{3/2} / sqrt(d) is 2/5 of it.
+  static constexpr double energy_factor = 0.4;
   double k_n;
   // The factor shared by the elastic, damping and tangential terms, of delta/d.
   template <class T>
@@ -17,6 +19,7 @@ struct HertzNormal {
 
 struct HookeNormal {
   static constexpr const char* name = "hooke";
+  static constexpr double energy_factor = 0.5;  // 1/2 k_n delta^2
   double k_n;
   template <class T>
   T scale(const T&) const { return constant<T>(1.0); }

@@ -21,6 +21,7 @@
 
 #include <cmath>
 
+#include "contact/contact_energy.hpp"
 #include "contact/pair_kinematics.hpp"
 #include "core/vec3.hpp"
 
@@ -38,14 +39,15 @@ struct CoulombSpring {
   // Updates `shear` (Delta s_t) and returns F_t on i. `scale` is the normal law's f(delta/d) and
   // `fn` the magnitude of the normal force. Branch-free (select), so that a batch of contacts takes
   // one path; for one contact the result is that of the branches written out.
-  template <class T>
+  template <class T, class Tally = NoEnergyTally>
   [[gnu::always_inline]] Vec3T<T> evaluate(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& shear,
-                                           double dt) const {
+                                           double dt, Tally* tally = nullptr) const {
     // 1. keep Delta s_t in the tangent plane, preserving its length (a zero history stays zero)
     const T s2 = norm2(shear);
     shear -= dot(shear, k.n) * k.n;
     const T p2 = norm2(shear);
     shear *= select(p2 > 0.0, sqrt_of(s2 / p2), constant<T>(1.0));
+    if constexpr (Tally::active) tally->spring_before += 0.5 * k_t * scale * s2;
     // 2. accumulate the tangential displacement
     shear += k.v_t * constant<T>(dt);
     // 3. trial force
@@ -59,6 +61,15 @@ struct CoulombSpring {
     ft *= select(slips, cap / sqrt_of(ft2), constant<T>(1.0));
     const Vec3T<T> slipped = (-1.0 / k_t) * ((1.0 / scale) * ft + damping);
     shear = {select(slips, slipped.x, shear.x), select(slips, slipped.y, shear.y), select(slips, slipped.z, shear.z)};
+    if constexpr (Tally::active) {
+      const T after2 = norm2(shear);
+      tally->spring_after += 0.5 * k_t * scale * after2;
+      // A slipping contact: the work the grains did on it this step, -F_t . v_t dt, less what its spring
+      // gained, is what the slip dissipated.
+      if (slips) tally->slip_loss += 0.5 * k_t * scale * (s2 - after2) - dot(ft, k.v_t) * dt;
+      if constexpr (Damped) tally->damping_power += scale * gamma_t * k.m_eff * norm2(k.v_t) * (slips ? cap / sqrt_of(ft2) : 1.0);
+    }
+    (void)tally;
     return ft;
   }
 };
@@ -71,13 +82,15 @@ struct ViscousFriction {
   double gamma_t;
   double mu;
 
-  template <class T>
+  template <class T, class Tally = NoEnergyTally>
   [[gnu::always_inline]] Vec3T<T> evaluate(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& /*shear*/,
-                                           double /*dt*/) const {
+                                           double /*dt*/, Tally* tally = nullptr) const {
     Vec3T<T> ft = (-scale * (gamma_t * k.m_eff)) * k.v_t;
     const T ft2 = norm2(ft);
     const T cap = mu * abs_of(fn);
     ft *= select(ft2 > cap * cap, cap / sqrt_of(ft2), constant<T>(1.0));
+    if constexpr (Tally::active) tally->damping_power -= dot(ft, k.v_t);
+    (void)tally;
     return ft;
   }
 };

@@ -1,6 +1,9 @@
 #include "io/checkpoint.hpp"
 
 #include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <stdexcept>
 
 #include "core/revision.hpp"
@@ -51,6 +54,34 @@ std::vector<T> get_ints(const H5File& f, const std::string& path) {
   return out;
 }
 
+// The energy budget's numbers by name: /energy attributes (only if the run keeps a budget).
+std::vector<std::pair<const char*, double*>> energy_fields(EnergyBudget& e) {
+  return {{"drive_work", &e.drive_work}, {"damping", &e.damping}, {"sliding", &e.sliding}, {"stiffness", &e.stiffness},
+          {"last_drive_power", &e.last_drive_power}, {"last_damping_power", &e.last_damping_power},
+          {"start_kinetic_translational", &e.start.kinetic_translational},
+          {"start_kinetic_rotational", &e.start.kinetic_rotational}, {"start_gravity", &e.start.gravity},
+          {"start_elastic_normal", &e.start.elastic_normal}, {"start_elastic_tangential", &e.start.elastic_tangential},
+          {"kinetic_translational", &e.now.kinetic_translational}, {"kinetic_rotational", &e.now.kinetic_rotational},
+          {"gravity", &e.now.gravity}, {"elastic_normal", &e.now.elastic_normal},
+          {"elastic_tangential", &e.now.elastic_tangential}};
+}
+
+void put_energy(H5File& f, EnergyBudget e) {
+  f.create_group("/energy");
+  f.set_attribute("/energy", "started", static_cast<std::int64_t>(e.started));
+  f.set_attribute("/energy", "steps", static_cast<std::int64_t>(e.steps));
+  for (const auto& [name, value] : energy_fields(e)) f.set_attribute("/energy", name, *value);
+}
+
+std::optional<EnergyBudget> get_energy(const H5File& f) {
+  if (!f.exists("/energy")) return std::nullopt;
+  EnergyBudget e;
+  e.started = f.read_attribute_int64("/energy", "started") != 0;
+  e.steps = f.read_attribute_int64("/energy", "steps");
+  for (const auto& [name, value] : energy_fields(e)) *value = f.read_attribute_double("/energy", name);
+  return e;
+}
+
 void put_state(H5File& f, const SimulationState& s) {
     f.set_attribute("/", "step", static_cast<std::int64_t>(s.step));
     f.set_attribute("/", "drive_omega", s.drive.omega);
@@ -84,6 +115,7 @@ void put_state(H5File& f, const SimulationState& s) {
     put_ints(f, "/neighbors/second", s.neighbors.second);
     put_vec3(f, "/neighbors/shear", s.neighbors.shear);
     put_vec3(f, "/neighbors/x_at_build", s.neighbors.x_at_build);
+    if (s.energy) put_energy(f, *s.energy);
 }
 
 H5File create_file(const std::filesystem::path& temp, const std::string& kind, const std::string& label) {
@@ -143,6 +175,7 @@ SimulationState get_state(const H5File& f, const std::filesystem::path& path) {
   s.neighbors.shear = get_vec3(f, "/neighbors/shear");
   s.neighbors.x_at_build = get_vec3(f, "/neighbors/x_at_build");
   s.neighbors.builds = f.read_attribute_int64("/", "neighbor_builds");
+  s.energy = get_energy(f);
   return s;
 }
 

@@ -8,6 +8,7 @@
 //   /particles/{x,v,w,f,t,x_ref} [N][3]; {radius,mass,inv_mass,inv_inertia} [N]; {id,family} [N] int64
 //   /particles/wall_shear_<k> [N][3] for each wall-history slot (attr wall_slots)
 //   /neighbors/{first,second} [P] int64; shear [P][3] (with friction); x_at_build [N][3]
+//   /energy      attrs of the energy budget (sim/energy_budget.hpp), if the run keeps one
 // Empty arrays are not written; their absence reads back as empty. Written atomically.
 #pragma once
 

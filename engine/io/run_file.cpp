@@ -63,10 +63,11 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "surface_depth", c.surface_depth);
   f("", "axis_radius", c.axis_radius);
   f("", "snapshot_interval", c.snapshot_interval);
+  f("", "energy_budget", c.energy_budget);
   f("", "seed", c.seed);
 }
 // A new CellConfig field changes its size: add it to visit_config, then update this number.
-static_assert(sizeof(CellConfig) == 432, "CellConfig changed: record the new field in visit_config");
+static_assert(sizeof(CellConfig) == 440, "CellConfig changed: record the new field in visit_config");
 
 std::string config_json(const CellConfig& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -217,6 +218,22 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
     f.set_attribute("/target", "met", std::int64_t{r.target.met ? 1 : 0});
     f.set_attribute("/target", "averaged_time", r.target.averaged_time);
     f.set_attribute("/target", "extra_wall_s", r.target.extra_wall_s);
+  }
+  if (r.energy) {
+    const EnergyBudget& e = *r.energy;
+    f.create_group("/energy");
+    f.set_attribute("/energy", "unit", std::string("m g d"));
+    f.set_attribute("/energy", "steps", static_cast<std::int64_t>(e.steps));
+    for (const auto& [name, value] :
+         {std::pair{"drive_work", e.drive_work}, {"damping", e.damping}, {"sliding", e.sliding}, {"stiffness", e.stiffness},
+          {"kinetic_change", e.now.kinetic_translational + e.now.kinetic_rotational - e.start.kinetic_translational -
+                                 e.start.kinetic_rotational},
+          {"gravity_change", e.now.gravity - e.start.gravity},
+          {"elastic_change", e.now.elastic_normal + e.now.elastic_tangential - e.start.elastic_normal -
+                                 e.start.elastic_tangential},
+          {"kinetic_end", e.now.kinetic_translational + e.now.kinetic_rotational},
+          {"elastic_end", e.now.elastic_normal + e.now.elastic_tangential}, {"residual", e.residual()}})
+      f.set_attribute("/energy", name, value);
   }
   f.create_group("/settle");
   f.set_attribute("/settle", "time", r.settle.time);

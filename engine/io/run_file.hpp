@@ -25,7 +25,7 @@
 //                             sort_every_rebuilds, guard_max_overlap_ratio, guard_max_speed,
 //                             guard_escape_margin, settle_ke_threshold, settle_max_time,
 //                             settle_check_interval, transient_time, average_time, sample_interval,
-//                             blocks, bin_dr, bin_dh, surface_depth, axis_radius, snapshot_interval,
+//                             blocks, bin_dr, bin_dh, surface_depth, axis_radius, snapshot_interval, energy_budget (0/1),
 //                             seed (uint64)); units as in scene/cell_config.hpp
 //   /parameters/spec   string: the resolved spec text; attr path (the spec file it came from)
 //   /parameters/config string: the CellConfig as a JSON object, every field, with nested "contact"
@@ -53,6 +53,10 @@
 //                      density [m] (grain centres per d^3 at r < R_out - 1 d): measure/height_profile.hpp
 //   /packing           attrs mobile, frozen, bulk_fraction (1), surface_height (H_s = grain volume /
 //                            (bulk fraction x cell area), d; rough in packs a few grains deep), top_centre (d)
+//   /energy            attrs (output.energy_budget only; sim/energy_budget.hpp), m g d over the driven
+//                             stages: drive_work, damping, sliding, stiffness, kinetic_change,
+//                             gravity_change, elastic_change, kinetic_end, elastic_end, residual
+//                             (= drive_work + stiffness - damping - sliding - the three changes), steps
 //   /settle            attrs time (tau), ke_per_grain (m g d); wall_s, cpu_s (s) of building and settling
 //                            the pack the run was cut from, where the pack recorded them
 //   /target            attrs observable, target, reached (the within-run error at the end), met (1/0),

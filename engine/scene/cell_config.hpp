@@ -57,6 +57,7 @@ struct CellConfig {
   double axis_radius = 1.0;                 // d
   // output
   double snapshot_interval = 0.0;           // tau between H5MD snapshots; 0: none
+  bool energy_budget = false;               // keep the driven stages' energy budget (sim/energy_budget.hpp)
   std::uint64_t seed = 1;
 
   long steps(double time) const;            // time / dt, rounded

@@ -184,6 +184,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     out.stages.push_back({"build+settle", settled_here ? c.steps(out.settle.time) : 0, seconds_since(t_build), 0.0});
     out.packing = packing_stats(sim->collect(), c.outer_radius, 0.0);
     sim->start_drive(c.omega);
+    if (c.energy_budget) sim->enable_energy_budget();  // from the first driven step
     // The averaging starts on a sampling boundary: observers fire on global step numbers.
     transient_end = sim->step() + c.steps(c.transient_time);
     transient_end += (sample_every - transient_end % sample_every) % sample_every;
@@ -259,6 +260,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
   }
   out.neighbor_builds = sim->neighbor_builds();
   out.final_state = sim->capture();
+  if (const EnergyBudget* e = sim->energy_budget()) out.energy = *e;
   out.wall_s = seconds_since(t_all);
   out.cpu_s = static_cast<double>(std::clock() - cpu_all) / CLOCKS_PER_SEC;
   const double driven_wall = out.stages[1].wall_s + out.stages[2].wall_s;

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "measure/omega_field.hpp"
@@ -44,6 +45,7 @@ struct CellRunResult {
   long resumed_from_step = -1;       // >= 0: this process resumed a checkpoint taken at that step
   SimulationState final_state;       // the grains at the end (a later run may start from them)
   TargetOutcome target;              // averaging to a target, if the config asks for it
+  std::optional<EnergyBudget> energy; // the driven stages' energy budget, if the config keeps one
 };
 
 // Called as stages progress: (stage name, steps done in stage, steps in stage, simulation).

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "contact/contact_energy.hpp"
 #include "contact/contact_params.hpp"
 #include "core/vec3.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -17,8 +18,11 @@ namespace dem {
 class ForceField {
  public:
   virtual ~ForceField() = default;
-  // Overwrites p.f and p.t with this step's forces and torques; updates contact histories.
-  virtual void compute(ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats) const = 0;
+  // Overwrites p.f and p.t with this step's forces and torques; updates contact histories. With an
+  // energy tally (reset by the caller) the contacts' energy flows are added to it: the one-contact
+  // path then runs instead of the batched one, with the same forces bit for bit.
+  virtual void compute(ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats,
+                       contact::ContactEnergy* energy = nullptr) const = 0;
   virtual bool has_history() const = 0;
   // The active effects, e.g. "gravity, hertz normal, viscous damping, coulomb friction, cylinder wall".
   virtual std::string describe() const = 0;

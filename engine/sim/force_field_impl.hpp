@@ -31,7 +31,8 @@ class ForceFieldImpl final : public ForceField {
     return s;
   }
 
-  void compute(ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats) const override {
+  void compute(ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats,
+               contact::ContactEnergy* energy) const override {
     const std::size_t n = p.size();
     // Forces start from gravity on the mobile grains (the same pass that clears them), from zero elsewhere.
     const bool weighed = norm2(gravity_) > 0.0;
@@ -39,10 +40,11 @@ class ForceFieldImpl final : public ForceField {
       p.f[i] = weighed && i >= p.n_frozen ? p.mass[i] * gravity_ : Vec3{};
       p.t[i] = Vec3{};
     }
-    pair_forces<Lanes>(pair_law_, p, nl, dt, stats, scratch_);
+    if (energy) pair_forces<double>(pair_law_, p, nl, dt, stats, scratch_, energy);
+    else pair_forces<Lanes>(pair_law_, p, nl, dt, stats, scratch_);
     if (!walls_.empty() && (nl.generation() != candidates_of_ || candidates_size_ != n)) find_wall_candidates(p, nl);
-    if (walls_.cylinder) wall_forces(p, *walls_.cylinder, walls::WallSet::cylinder_slot, dt, stats);
-    if (walls_.floor) wall_forces(p, *walls_.floor, walls::WallSet::floor_slot, dt, stats);
+    if (walls_.cylinder) wall_forces(p, *walls_.cylinder, walls::WallSet::cylinder_slot, dt, stats, energy);
+    if (walls_.floor) wall_forces(p, *walls_.floor, walls::WallSet::floor_slot, dt, stats, energy);
   }
 
  private:
@@ -66,7 +68,8 @@ class ForceFieldImpl final : public ForceField {
   }
 
   template <class Wall>
-  void wall_forces(ParticleStore& p, const Wall& wall, int slot, double dt, ContactStats& stats) const {
+  void wall_forces(ParticleStore& p, const Wall& wall, int slot, double dt, ContactStats& stats,
+                   contact::ContactEnergy* energy) const {
     Vec3 no_history{};
     for (const std::uint32_t i : wall_candidates_[static_cast<std::size_t>(slot)]) {
       contact::PairKinematics<double> kin;
@@ -85,7 +88,8 @@ class ForceFieldImpl final : public ForceField {
         if constexpr (Law::has_history) return p.wall_shear[static_cast<std::size_t>(slot)][i];
         else return no_history;
       }();
-      const contact::ContactForce<double> cf = wall_law_.evaluate(kin, shear, dt);
+      const contact::ContactForce<double> cf =
+          energy ? wall_law_.evaluate(kin, shear, dt, energy) : wall_law_.evaluate(kin, shear, dt);
       p.f[i] += cf.force;
       if constexpr (Law::tangential_type::active) p.t[i] -= arm * cross(kin.n, cf.tangential);
       (void)arm;

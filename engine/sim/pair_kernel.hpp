@@ -92,9 +92,11 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
 }
 
 // Pass 2 for the contacts pass 1 found. Torques only with a tangential law, histories only with one.
-template <class T, class Law>
+// With a ContactEnergy tally (T = double only) the contacts' energy flows are added to it.
+template <class T, class Law, class Tally = contact::NoEnergyTally>
 void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
-                    std::size_t n_contacts, double dt, ContactStats& stats) {
+                    std::size_t n_contacts, double dt, ContactStats& stats, Tally* tally = nullptr) {
+  static_assert(!Tally::active || std::is_same_v<T, double>, "energy tallies are one contact at a time");
   constexpr int W = lanes::count<T>;
   constexpr bool kTangential = Law::tangential_type::active;
   const std::uint32_t* __restrict first = nl.first().data();
@@ -153,7 +155,7 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
       const Vec3T<T> spin = arm_a * wa + arm_b * wb;
       kin.v_t = v_rel - kin.v_n * kin.n - cross(spin, kin.n);
     }
-    const contact::ContactForce<T> cf = law.evaluate(kin, shear, dt);
+    const contact::ContactForce<T> cf = law.evaluate(kin, shear, dt, tally);
     // Torque of F_t applied at the contact point: -a_a n x F_t on a, -a_b n x F_t on b.
     Vec3T<T> torque_a, torque_b;
     if constexpr (kTangential) {
@@ -183,12 +185,12 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
   stats.merge(local);
 }
 
-// Both passes: T = Lanes in the step loop, T = double as the one-contact reference.
-template <class T, class Law>
+// Both passes: T = Lanes in the step loop, T = double as the one-contact reference (and with a tally).
+template <class T, class Law, class Tally = contact::NoEnergyTally>
 void pair_forces(const Law& law, ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats,
-                 ContactScratch& scratch) {
+                 ContactScratch& scratch, Tally* tally = nullptr) {
   const std::size_t n = find_contacts<Law::has_history>(p, nl, scratch);
-  contact_forces<T>(law, p, nl, scratch, n, dt, stats);
+  contact_forces<T>(law, p, nl, scratch, n, dt, stats, tally);
 }
 
 }  // namespace dem

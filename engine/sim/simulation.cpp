@@ -28,6 +28,7 @@ Simulation::Simulation(SimulationState state, SimulationParams params)
       neighbors_(params.skin, forces_->has_history()),
       guard_(params.guard, params.contact, params.walls),
       drive_(state.drive),
+      budget_(state.energy),
       step_(state.step),
       rebuilds_since_sort_(state.rebuilds_since_sort) {
   if (forces_->has_history() && !params_.walls.empty() && p_.wall_shear.size() != walls::WallSet::slots)
@@ -43,10 +44,10 @@ Simulation::Simulation(SimulationState state, SimulationParams params)
 }
 
 SimulationState Simulation::capture() const {
-  if (!domain_) return {p_, step_, drive_, neighbors_.state(), rebuilds_since_sort_};
+  if (!domain_) return {p_, step_, drive_, neighbors_.state(), rebuilds_since_sort_, budget_};
   // Distributed: the grains gathered in id order and the pairs in contact as a stale list over them
   // (no build positions), which a restart with any number of processes rebuilds before its first force.
-  SimulationState s{domain_->gather(p_), step_, drive_, {}, 0};
+  SimulationState s{domain_->gather(p_), step_, drive_, {}, 0, std::nullopt};
   const std::vector<HistoryEntry> history = domain_->gather(neighbors_.harvest_history(p_));
   std::unordered_map<std::uint32_t, std::uint32_t> index;
   for (std::size_t i = 0; i < s.particles.size(); ++i) index[s.particles.id[i]] = static_cast<std::uint32_t>(i);
@@ -82,6 +83,7 @@ std::size_t Simulation::count_grains() const {
 
 void Simulation::distribute(Domain& domain) {
   if (domain_) throw std::logic_error("Simulation::distribute: already distributed");
+  if (budget_) throw InputError("an energy budget is kept by serial runs only (output.energy_budget with more than one process)");
   domain_ = &domain;
   const auto history = neighbors_.harvest_history(p_);
   const long builds = neighbors_.builds();
@@ -202,6 +204,11 @@ void Simulation::prepare(const std::vector<HistoryEntry>* history) {
   else guard_.check_step(p_, step_, params_.dt, {}, contacts_);
 }
 
+void Simulation::enable_energy_budget() {
+  if (domain_) throw InputError("an energy budget is kept by serial runs only (output.energy_budget with more than one process)");
+  if (!budget_) budget_.emplace();
+}
+
 void Simulation::add_observer(Observer* obs, long every) { observers_.push_back({obs, std::max(1L, every)}); }
 
 void Simulation::start_drive(double omega) {
@@ -232,9 +239,11 @@ void Simulation::run(long n_steps) {
     if (drive_.running()) drive_.apply(p_, step_, dt);
     if (neighbors_.needs_rebuild(p_)) rebuild();
     contacts_.reset();
-    forces_->compute(p_, neighbors_, dt, contacts_);
+    if (budget_) tally_.reset();
+    forces_->compute(p_, neighbors_, dt, contacts_, budget_ ? &tally_ : nullptr);
     const integrate::SpeedReport speed = integrate::kick(p_, dt);
     guard_.check_step(p_, step_, dt, speed, contacts_);
+    if (budget_) budget_->advance(p_, tally_, params_.gravity, dt);
     for (const Hook& h : observers_)
       if (step_ % h.every == 0) h.obs->observe(*this);
   }

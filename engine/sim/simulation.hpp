@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "contact/contact_params.hpp"
@@ -12,6 +13,7 @@
 #include "particles/particle_store.hpp"
 #include "sim/contact_stats.hpp"
 #include "sim/domain.hpp"
+#include "sim/energy_budget.hpp"
 #include "sim/force_field.hpp"
 #include "sim/observer.hpp"
 #include "sim/stability_guard.hpp"
@@ -37,6 +39,7 @@ struct SimulationState {
   integrate::RotatingDrive drive;
   NeighborListState neighbors;
   long rebuilds_since_sort = 0;
+  std::optional<EnergyBudget> energy;  // kept only if the run keeps an energy budget
 };
 
 class Simulation {
@@ -105,6 +108,11 @@ class Simulation {
   long neighbor_builds() const { return neighbors_.builds(); }
   double kinetic_energy_per_mobile() const;  // translational + rotational, m g d (collective)
 
+  // Keeps an energy budget from the next step on (sim/energy_budget.hpp): the forces then come from the
+  // one-contact path, the same bits at a measured price. Serial runs only, for now.
+  void enable_energy_budget();
+  const EnergyBudget* energy_budget() const { return budget_ ? &*budget_ : nullptr; }
+
  private:
   void prepare(const std::vector<HistoryEntry>* history = nullptr);  // new grain set: list, prime forces
   void hold_rotating_grains();
@@ -131,6 +139,8 @@ class Simulation {
   StabilityGuard guard_;
   integrate::RotatingDrive drive_;
   ContactStats contacts_;
+  std::optional<EnergyBudget> budget_;
+  contact::ContactEnergy tally_;  // the step's contact energy flows (budget only)
   long step_ = 0;
   long rebuilds_since_sort_ = 0;
   Domain* domain_ = nullptr;

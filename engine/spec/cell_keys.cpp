@@ -141,6 +141,13 @@ const std::vector<KeyDef>& keys() {
     R("output", "snapshot_interval", "tau", "H5MD particle snapshots every (0: none)",
       [](Values& v) -> double& { return v.cell.snapshot_interval; }, 0.0, kInf, false);
     t.back().affects = kNeither;
+    t.push_back({"output", "energy_budget", Kind::boolean, "-",
+                 "keep the energy budget of the driven stages (drive work, damping, sliding, kinetic, gravity, "
+                 "elastic; run.h5 /energy): the same trajectory, bit for bit, on the one-contact force path "
+                 "(serial runs only)",
+                 {}, {}, [](Values& v) -> bool& { return v.cell.energy_budget; }, {}});
+    t.back().affects = kRunOnly;
+    t.back().id_default = "false";
     t.push_back({"run", "seed", Kind::seed, "-", "random seed of the packing", {}, {}, {}, {}});
     {
       KeyDef k{"initial", "source", Kind::text, "-",

@@ -68,6 +68,19 @@ for d in /field/omega /field/omega_err /profiles/axial/omega /profiles/surface/o
 done
 [ -f "$tmp/killed/checkpoint.h5" ] && { echo "FAIL resume: checkpoint left after completion"; fails=$((fails + 1)); } || passes=$((passes + 1))
 
+# output.energy_budget = true: run.h5 gains /energy with its terms, and the field is bitwise the one of the
+# run without it (the one-contact force path gives the same forces).
+expect budget 0 "$bin" run "$spec" --out "$tmp/budget" "${small[@]}" --set output.energy_budget=true
+for a in drive_work damping sliding stiffness kinetic_change gravity_change elastic_change residual; do
+  if h5dump -a "/energy/$a" "$tmp/budget/run.h5" >/dev/null 2>&1; then passes=$((passes + 1)); else
+    echo "FAIL budget: no /energy/$a in run.h5"; fails=$((fails + 1)); fi
+done
+h5dump -a /energy "$tmp/whole/run.h5" >/dev/null 2>&1 && { echo "FAIL budget: /energy without the key"; fails=$((fails + 1)); } || passes=$((passes + 1))
+h5dump -m %.17g -d /field/omega "$tmp/whole/run.h5" | grep -v HDF5 >"$tmp/a" 2>/dev/null
+h5dump -m %.17g -d /field/omega "$tmp/budget/run.h5" | grep -v HDF5 >"$tmp/b" 2>/dev/null
+if [ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b"; then passes=$((passes + 1)); else
+  echo "FAIL budget: /field/omega differs from the run without the budget"; fails=$((fails + 1)); fi
+
 # Averaging to a target error (--target-error = protocol.target_error): the error reached is at most the
 # target, a tighter target averages longer, an unreachable one fails (exit 1) and says so with run.h5 kept.
 target=(--quiet --set geometry.split_radius=4 --set geometry.fill_height=2.0 --set protocol.transient_time=0.5

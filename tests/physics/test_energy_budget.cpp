@@ -1,0 +1,113 @@
+// The energy budget (sim/energy_budget.hpp): in a driven cell the disk's work is accounted for by
+// dissipation and the change of kinetic, gravitational and elastic energy; without damping and friction
+// the total is conserved up to the integrator's error, which is second order in dt.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/rng.hpp"
+#include "scene/cell_run.hpp"
+#include "scene/insertion.hpp"
+#include "support/same_bits.hpp"
+
+namespace dem {
+namespace {
+
+scene::CellConfig small_cell() {
+  scene::CellConfig c;
+  c.split_radius = 4.0;  // at 3 d the rings bottom leaves a hole near the split a grain sinks through
+  c.outer_radius = 1.3018 * 4.0;
+  c.fill_height = 2.4;
+  c.omega = 0.1;  // 7x the paper's, so that 100 tau of driving turns the disk 1.6 rad
+  c.seed = 3;
+  return c;
+}
+
+TEST(EnergyBudget, DrivenCellClosesToOnePercentOfTheDriveWork) {
+  // 10^6 steps (100 tau) of the paper's contact law in a 4 d cell, from the settled pack. Each term is
+  // computed on its own (contact/contact_energy.hpp); their balance is not built in. Tolerance 1% of the
+  // drive's work: the trapezoid rule and velocity Verlet leave O(dt^2) per unit time, and the spring's
+  // discrete update differs from F_t . v_t dt by 1/2 f k_t |v_t dt|^2 a step; both are far below 1%
+  // at dt = 1e-4 (the residual printed below is the measurement).
+  const scene::CellConfig c = small_cell();
+  Simulation sim = scene::build_cell(c);
+  sim.start_drive(c.omega);
+  sim.enable_energy_budget();
+  sim.run(1000000);
+  const EnergyBudget& e = *sim.energy_budget();
+  const double kinetic = e.now.kinetic_translational + e.now.kinetic_rotational - e.start.kinetic_translational -
+                         e.start.kinetic_rotational;
+  const double elastic =
+      e.now.elastic_normal + e.now.elastic_tangential - e.start.elastic_normal - e.start.elastic_tangential;
+  std::printf("[measured] driven cell, %ld steps, %zu grains: drive work %.4f, damping %.4f, sliding %.4f, "
+              "stiffness %+.4f, d kinetic %+.4f, d gravity %+.4f, d elastic %+.4f, residual %+.3e (%.2e of the work)\n",
+              e.steps, sim.particles().n_mobile(), e.drive_work, e.damping, e.sliding, e.stiffness, kinetic,
+              e.now.gravity - e.start.gravity, elastic, e.residual(), e.residual() / e.drive_work);
+  EXPECT_EQ(e.steps, 999999);
+  EXPECT_GT(e.drive_work, 0.0);
+  EXPECT_GT(e.damping, 0.0);
+  EXPECT_GT(e.sliding, 0.0);
+  EXPECT_LE(std::abs(e.residual()), 0.01 * e.drive_work);
+}
+
+TEST(EnergyBudget, KeepingItChangesNoBit) {
+  // The budget runs the one-contact force path; its forces must be the batched path's, bit for bit.
+  const scene::CellConfig c = small_cell();
+  Simulation with = scene::build_cell(c);
+  Simulation without(with.capture(), with.params());
+  for (Simulation* s : {&with, &without}) s->start_drive(c.omega);
+  with.enable_energy_budget();
+  with.run(20000);
+  without.run(20000);
+  EXPECT_TRUE(test::same_bits(with.particles().x, without.particles().x));
+  EXPECT_TRUE(test::same_bits(with.particles().w, without.particles().w));
+  EXPECT_TRUE(test::same_bits(with.neighbors().shear(), without.neighbors().shear()));
+}
+
+// Largest |E(t) - E(0)| over 2 tau of an undamped, frictionless gas of 120 grains bouncing in a cylinder
+// with a floor, under gravity (no drive: the residual is minus the drift of the total energy).
+double energy_drift(double dt) {
+  ParticleStore p;
+  Rng rng(11);
+  scene::InsertionParams ins;
+  ins.container_radius = 3.0;
+  ins.z_min = 0.6;
+  ins.count = 120;
+  scene::insert_grains(p, ins, rng, 0);
+  for (std::size_t i = 0; i < p.size(); ++i) p.v[i] = {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+  SimulationParams sp;
+  sp.dt = dt;
+  sp.contact.gamma_n = 0.0;
+  sp.contact.mu = sp.contact.mu_wall = 0.0;
+  sp.walls.cylinder = walls::CylinderWall{3.0};
+  sp.walls.floor = walls::PlaneWall{0.0};
+  Simulation sim(std::move(p), sp);
+  sim.enable_energy_budget();
+  const long steps = std::lround(2.0 / dt), every = std::lround(0.01 / dt);
+  double worst = 0.0;
+  for (long k = 0; k < steps; k += every) {
+    sim.run(every);
+    worst = std::max(worst, std::abs(sim.energy_budget()->residual()));
+  }
+  return worst / sim.energy_budget()->start.total();
+}
+
+TEST(EnergyBudget, ConservativeDriftIsSecondOrderInDt) {
+  // Velocity Verlet's energy error is O(dt^2) (its shadow Hamiltonian; Hairer, Lubich & Wanner,
+  // Geometric Numerical Integration, Ch. IX): halving dt divides the largest drift by 4. The Hertz force
+  // ~ delta^{3/2} is not smooth at contact onset, which adds a higher-order term; the bounds [3, 5.3]
+  // accept an observed order between 1.6 and 2.4 (a first-order scheme gives a ratio of 2).
+  const double d4 = energy_drift(4e-4), d2 = energy_drift(2e-4), d1 = energy_drift(1e-4);
+  std::printf("[measured] undamped frictionless drift / E: dt 4e-4 %.3e, 2e-4 %.3e, 1e-4 %.3e; ratios %.2f %.2f "
+              "(order %.2f %.2f)\n",
+              d4, d2, d1, d4 / d2, d2 / d1, std::log2(d4 / d2), std::log2(d2 / d1));
+  EXPECT_GT(d4 / d2, 3.0);
+  EXPECT_LT(d4 / d2, 5.3);
+  EXPECT_GT(d2 / d1, 3.0);
+  EXPECT_LT(d2 / d1, 5.3);
+  EXPECT_LT(d1, 1e-4);
+}
+
+}  // namespace
+}  // namespace dem
