@@ -113,8 +113,10 @@ bool NeighborList::needs_rebuild(const ParticleStore& p) const {
   // Resting bottom grains never move: only the disk's and the mobile grains are checked.
   for (std::size_t i = 0; i < p.n_frozen; ++i)
     if (p.family[i] == Family::frozen_rotating && norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
+  // Written so that a NaN displacement asks for a rebuild too: the rebuild's containment check then
+  // stops the run at this step (a NaN position touches nothing and would otherwise go unnoticed).
   for (std::size_t i = p.n_frozen; i < p.size(); ++i)
-    if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
+    if (!(norm2(p.x[i] - x_at_build_[i]) <= limit2)) return true;
   return false;
 }
 
