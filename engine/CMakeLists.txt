@@ -14,6 +14,7 @@ add_library(shear3d_physics STATIC
   integrate/rotating_drive.cpp
   sim/force_registry.cpp
   sim/stability_guard.cpp
+  sim/energy_budget.cpp
   sim/simulation.cpp
   measure/block_average.cpp
   measure/blocking.cpp
@@ -88,9 +89,17 @@ target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)
 # Spec parsing: the only library that includes the TOML parser.
 add_library(shear3d_spec STATIC spec/toml_support.cpp spec/cell_keys.cpp spec/cell_layers.cpp spec/cell_consistency.cpp
             spec/cell_identity.cpp spec/cell_spec.cpp spec/figure_spec.cpp spec/study.cpp
-                                 spec/accuracy_spec.cpp)
+                                 spec/accuracy_spec.cpp spec/hard_spec.cpp)
 target_link_libraries(shear3d_spec PUBLIC shear3d_physics PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(shear3d_spec PRIVATE -Wall -Wextra)
+
+# Hard cases: the scenarios of experiments/hard/*.toml (physics; the NaN-injection one checks a
+# checkpoint on disk, hence io).
+add_library(shear3d_hard STATIC hard/hard_case.cpp hard/scene_tools.cpp hard/split_cases.cpp hard/pack_cases.cpp
+                                hard/driven_cell_cases.cpp hard/time_step_cases.cpp hard/impact_cases.cpp
+                                hard/axis_cases.cpp hard/injection_cases.cpp)
+target_link_libraries(shear3d_hard PUBLIC shear3d_physics PRIVATE shear3d_io)
+target_compile_options(shear3d_hard PRIVATE -Wall -Wextra)
 
 # The code revision as a tiny library, so only it recompiles when the revision changes.
 add_library(shear3d_revision STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
@@ -99,10 +108,10 @@ add_dependencies(shear3d_revision shear3d_revision_file)
 
 # The command-line application: build/bin/shear3d.
 add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp apps/start_state.cpp apps/cost_estimate.cpp apps/bottom_command.cpp apps/import_lammps_command.cpp
-                       apps/plan_command.cpp apps/plan_rules.cpp apps/accuracy_plan_command.cpp apps/accuracy_command.cpp apps/target_command.cpp apps/pooled_onset.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp apps/pool_command.cpp
+                       apps/plan_command.cpp apps/plan_rules.cpp apps/accuracy_plan_command.cpp apps/accuracy_command.cpp apps/target_command.cpp apps/pooled_onset.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp apps/pool_command.cpp apps/hard_command.cpp
                        apps/figures/figure_context.cpp apps/figures/builders.cpp apps/figures/fig1.cpp
                        apps/figures/fig2.cpp apps/figures/fig3.cpp apps/figures/fig4.cpp apps/figures/fig5.cpp)
-target_link_libraries(shear3d PRIVATE shear3d_spec shear3d_io shear3d_mpi shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt
+target_link_libraries(shear3d PRIVATE shear3d_spec shear3d_hard shear3d_io shear3d_mpi shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_options(shear3d PRIVATE -Wall -Wextra)
 target_compile_definitions(shear3d PRIVATE SHEAR3D_SIMD_NAME="${SHEAR3D_SIMD_RESOLVED}")

@@ -38,6 +38,7 @@ shear3d_add_test(test_blocking unit SOURCES unit/test_blocking.cpp)
 shear3d_add_test(test_bottom_layer unit SOURCES unit/test_bottom_layer.cpp)
 shear3d_add_test(test_rotating_bottom physics SOURCES physics/test_rotating_bottom.cpp)
 shear3d_add_test(test_stability physics SOURCES physics/test_stability.cpp)
+shear3d_add_test(test_energy_budget physics COST 3000 SOURCES physics/test_energy_budget.cpp)
 # Its no-swallow case drives 300 tau at R_s = 10 d (~10 min): started first, so ctest -j overlaps the rest.
 shear3d_add_test(test_random_bottom physics COST 5000 SOURCES physics/test_random_bottom.cpp)
 shear3d_add_test(test_cell_spec unit SOURCES unit/test_cell_spec.cpp LIBS shear3d_spec)
@@ -68,6 +69,16 @@ add_test(NAME smoke_preset COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_smoke_pr
 set_tests_properties(smoke_preset PROPERTIES LABELS pipeline TIMEOUT 600)
 # The long ones first, so ctest -j keeps both cores busy to the end.
 set_tests_properties(smoke_preset batch_runner cli_contract accuracy_study PROPERTIES COST 1000)
+# The hard cases (experiments/hard/*.toml), each a CTest test in its short form, label hard (make hard runs
+# the long form and writes results/hard/HARD.md).
+file(GLOB SHEAR3D_HARD_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/hard/*.toml)
+foreach(case ${SHEAR3D_HARD_CASES})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME hard.${name} COMMAND $<TARGET_FILE:shear3d> hard ${case})
+  set_tests_properties(hard.${name} PROPERTIES LABELS hard TIMEOUT 300)
+endforeach()
+shear3d_add_test(test_hard_spec unit SOURCES unit/test_hard_spec.cpp LIBS shear3d_spec shear3d_hard)
+
 shear3d_add_test(test_analysis unit SOURCES unit/test_analysis.cpp LIBS shear3d_analysis)
 shear3d_add_test(test_plot_io io SOURCES unit/test_plot_io.cpp LIBS shear3d_io shear3d_plot)
 

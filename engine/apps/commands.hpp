@@ -56,6 +56,13 @@ struct ImportLammpsArgs : SpecArgs {
 };
 int import_lammps_command(const ImportLammpsArgs& args);  // LAMMPS's fix ave/chunk output as a run  // the rough bottom and its roughness, as JSON
 int pack_command(const PackArgs& args);
+struct HardArgs {
+  std::vector<std::string> cases;  // experiments/hard/<case>.toml
+  bool long_form = false;          // the cases' long_steps (make hard) instead of steps (ctest -L hard)
+  std::string out_dir;             // per-case JSON (reused if unchanged), HARD.md, hard.json; "" none
+  bool list = false;               // list the scenarios and their parameters instead
+};
+int hard_command(const HardArgs& args);  // exit 0 if every case passed, 1 if one failed
 // A run's figure numbers as JSON, to stdout or (atomically) to out_file.
 int analyze_command(const std::string& run_file, const std::string& out_file = "");
 // A pack, a run's state.h5 or a checkpoint as a LAMMPS data file (atom_style sphere).

@@ -172,6 +172,13 @@ int main(int argc, char** argv) {
 
   auto* keys_cmd = cli.add_subcommand("keys", "list every spec key with its unit and default");
 
+  app::HardArgs hard;
+  auto* hard_cmd = cli.add_subcommand("hard", "run hard cases (experiments/hard/*.toml) and judge their invariants");
+  hard_cmd->add_option("cases", hard.cases, "hard-case specs")->check(CLI::ExistingFile);
+  hard_cmd->add_flag("--long", hard.long_form, "the long form (long_steps; make hard)");
+  hard_cmd->add_option("--out", hard.out_dir, "write <case>.json, HARD.md and hard.json here (reusing unchanged cases)");
+  hard_cmd->add_flag("--list", hard.list, "list the scenarios with their parameters and defaults");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -229,6 +236,7 @@ int main(int argc, char** argv) {
       check.argv0 = argv[0];
       return app::check_command(check);
     }
+    if (*hard_cmd) return app::hard_command(hard);
     if (*keys_cmd) {
       fmt::print("{}", spec::describe_keys());
       return 0;
