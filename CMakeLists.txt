@@ -45,7 +45,15 @@ message(STATUS "shear3d contact batches: ${SHEAR3D_SIMD_RESOLVED}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (.ci/run builds build-asan with it and runs
+# the unit, physics and short hard-case tests there). Any UB report stops the process (no recovery).
+option(SHEAR3D_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SHEAR3D_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 option(SHEAR3D_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SHEAR3D_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus 3 REQUIRED)
@@ -54,7 +62,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_subdirectory(engine)
-add_subdirectory(bench)
+if(SHEAR3D_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 if(SHEAR3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
