@@ -111,7 +111,8 @@ int hard_command(const HardArgs& args) {
     fmt::print("{:<26} {:<8} {:>9} steps {:>7.1f} s  worst {:>9} (limit {})  {}{}\n", spec.name,
                j["passed"].get<bool>() ? "pass" : "FAIL", j["steps"].get<long>(), j["wall_s"].get<double>(),
                number(j["worst"]), number(j["limit"]), j["verdict"].get<std::string>(), reused ? " (reused)" : "");
-    if (!j["passed"].get<bool>() && !j["diagnosis"].get<std::string>().empty())
+    if (!j["passed"].get<bool>() && !j["diagnosis"].get<std::string>().empty() &&
+        j["verdict"].get<std::string>().find(first_line(j["diagnosis"].get<std::string>())) == std::string::npos)
       fmt::print("  {}\n", first_line(j["diagnosis"].get<std::string>()));
     all_passed = all_passed && j["passed"].get<bool>();
     done.push_back(j);

@@ -155,6 +155,9 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
                        const CheckpointHooks& hooks, const CellStart* start, Domain* domain) {
   // protocol.blocks: the fixed blocks of the earlier error estimate, kept beside the blocking analysis.
   if (c.blocks < 2) throw InputError("measurement needs at least 2 blocks for the fixed-block error estimate");
+  // Refused before any work: the budget's sums are serial (Simulation::enable_energy_budget).
+  if (c.energy_budget && domain)
+    throw InputError("output.energy_budget = true: an energy budget is kept by serial runs only; run without mpirun");
   CellRunResult out;
   out.config = c;
   const auto t_all = Clock::now();

@@ -100,5 +100,18 @@ contains target_unreachable_says "$tmp/err" "was not reached within protocol.max
 expect target_bad_name 2 "$bin" run "$spec" --out "$tmp/tb" "${target[@]}" --target-error Rc=0.01
 contains target_bad_name_says "$tmp/err" "protocol.target_error: expected"
 
+# shear3d hard: a case's verdict decides the exit code (a case that fails its expectation: 1), a bad case
+# spec is exit 2 with its location, and --out writes the case's JSON and the table.
+hard_dir="$(dirname "$spec")/hard"
+expect hard_pass 0 "$bin" hard "$hard_dir/overlapping_insertion.toml" --out "$tmp/hard"
+contains hard_table "$tmp/hard/HARD.md" "| overlapping_insertion | overlapping_start | diagnosed |"
+[ -f "$tmp/hard/overlapping_insertion.json" ] && ok || bad "hard: no overlapping_insertion.json"
+sed 's/^expect = "diagnosed"/expect = "stable"/' "$hard_dir/overlapping_insertion.toml" >"$tmp/wrong_expectation.toml"
+expect hard_fail 1 "$bin" hard "$tmp/wrong_expectation.toml"
+contains hard_fail_says "$tmp/out" "FAILED: expected stable"
+printf '[case]\ntitle = "t"\nscenario = "driven_cell"\nexpect = "stable"\nsteps = 1\nlong_steps = 1\n[params]\nomega_typo = 1\n' >"$tmp/bad_case.toml"
+expect hard_bad_spec 2 "$bin" hard "$tmp/bad_case.toml"
+contains hard_bad_spec_says "$tmp/err" "bad_case.toml:8:1: unknown key 'omega_typo'"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -90,6 +90,9 @@ double energy_drift(double dt) {
     sim.run(every);
     worst = std::max(worst, std::abs(sim.energy_budget()->residual()));
   }
+  if (dt == 1e-4)
+    std::printf("[measured] gas: %zu grains, %ld steps, %ld contacts at the end\n", sim.particles().size(),
+                sim.step(), sim.last_contacts().contacts);
   return worst / sim.energy_budget()->start.total();
 }
 

@@ -1,4 +1,5 @@
-// Hard cases: each either stays stable with its invariants intact, or stops with a diagnosis.
+// The guard's basic stops and two stiff-contact invariants. The scene-level hard cases (the split, fast
+// drives, extreme laws, NaN mid-run with checkpoints) are in experiments/hard/ (ctest -L hard).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -134,83 +135,6 @@ TEST(Stability, StiffContactsWithResolvedTimeStepNeverCreateEnergy) {
   EXPECT_LE(e_max, e0 * (1.0 + 1e-6));
   EXPECT_LT(mechanical_energy(sim), 0.9 * e0);  // and it did fall and dissipate
   EXPECT_LT(overlap_max, 0.01);
-}
-
-TEST(Stability, GrainWedgedAtTheSplitStaysBoundedUnderTheDrive) {
-  // The failure seen in LAMMPS: a grain sunk into the bottom at r = R_s is ground between rotating and
-  // resting bottom grains and shot out. Here one grain is pressed into the seam (2% overlap), a pack
-  // is poured over it and the disk is turned 1.5 rad, 7x faster than the paper's Omega. The guard
-  // checks every step; at the end nothing is fast, inside the layer, or outside the cell.
-  scene::CellConfig c;
-  c.split_radius = 4.0;
-  c.outer_radius = 1.3018 * 4.0;
-  ParticleStore p;
-  Rng rng(5);
-  const std::size_t n_bottom = scene::add_ring_bottom(p, {c.split_radius, c.outer_radius, 1.0, -0.5}, rng, 0);
-  double rho = 1e9;  // horizontal distance from (R_s, 0) to the nearest bottom centre
-  for (std::size_t i = 0; i < p.size(); ++i) rho = std::min(rho, std::hypot(p.x[i].x - c.split_radius, p.x[i].y));
-  const double z = -0.5 + std::sqrt(std::max(0.0, 1.0 - rho * rho)) - 0.02;
-  p.add({c.split_radius, 0, z}, {}, 1.0, Family::mobile, static_cast<std::uint32_t>(n_bottom));
-  scene::InsertionParams ins;
-  ins.container_radius = c.outer_radius;
-  ins.z_min = z + 1.2;
-  ins.count = 250;
-  scene::insert_grains(p, ins, rng, static_cast<std::uint32_t>(n_bottom + 1));
-  Simulation sim(std::move(p), scene::simulation_params(c));
-  sim.run(30000);
-  sim.start_drive(0.1);
-  ASSERT_NO_THROW(sim.run(150000));
-  const auto& q = sim.particles();
-  double vmax = 0.0, zmin = 1e9;
-  for (std::size_t i = q.n_frozen; i < q.size(); ++i) {
-    vmax = std::max(vmax, norm(q.v[i]));
-    zmin = std::min(zmin, q.x[i].z);
-    EXPECT_LT(std::hypot(q.x[i].x, q.x[i].y), c.outer_radius);
-  }
-  std::printf("[measured] wedged grain: start depth %.3f d, after 1.5 rad lowest centre %.3f d, max speed %.3f d/tau\n", z,
-              zmin, vmax);
-  EXPECT_LT(vmax, 1.0);
-  EXPECT_GT(zmin, -0.1);  // nothing sank into the layer (centres at -0.5)
-}
-
-}  // namespace
-}  // namespace dem
-
-namespace dem {
-namespace {
-
-TEST(Stability, GrainGroundAtASparseSplitIsDiagnosedAsSuch) {
-  // The rings bottom made sparse near the split (every other grain of the three rings around R_s
-  // removed): holes a grain drops through to the floor, in the bottom's plane, between rotating and
-  // resting bottom grains. Turned fast (Omega = 0.5), a grain there is crushed; the guard must say so,
-  // and must not propose a time step (none would help).
-  scene::CellConfig c;
-  c.split_radius = 4.0;
-  c.outer_radius = 1.3018 * 4.0;
-  ParticleStore p;
-  Rng rng(7);
-  scene::add_ring_bottom(p, {c.split_radius, c.outer_radius, 1.0, -0.5}, rng, 0);
-  std::vector<bool> keep(p.size(), true);
-  int near_split = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (std::abs(std::hypot(p.x[i].x, p.x[i].y) - c.split_radius) < 1.5) keep[i] = (near_split++ % 2 == 0);
-  p.remove_if_not(keep);
-  const auto n_bottom = static_cast<std::uint32_t>(p.size());
-  scene::InsertionParams ins;
-  ins.container_radius = c.outer_radius;
-  ins.z_min = 0.6;
-  ins.count = 300;
-  scene::insert_grains(p, ins, rng, n_bottom);
-  Simulation sim(std::move(p), scene::simulation_params(c));
-  const std::string msg = failure_of([&] {
-    sim.run(30000);
-    sim.start_drive(0.5);
-    sim.run(400000);
-  });
-  std::printf("[measured] sparse split: %s\n", msg.c_str());
-  ASSERT_FALSE(msg.empty()) << "the sparse bottom did not grind a grain within 40 tau";
-  EXPECT_NE(msg.find("grain ground at the split between rotating and resting bottom grains"), std::string::npos) << msg;
-  EXPECT_EQ(msg.find("try dt"), std::string::npos) << msg;
 }
 
 }  // namespace
