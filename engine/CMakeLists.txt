@@ -97,12 +97,21 @@ add_library(shear3d_revision STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/revisi
 target_include_directories(shear3d_revision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(shear3d_revision shear3d_revision_file)
 
+# The accuracy study's judgement (deviations, verdicts against the tolerance, what refining buys): plain
+# numbers, no JSON or files, so tests/unit/test_accuracy_judgement.cpp checks it directly.
+add_library(shear3d_accuracy_judgement STATIC apps/accuracy/judgement.cpp)
+target_include_directories(shear3d_accuracy_judgement PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shear3d_accuracy_judgement PRIVATE fmt::fmt)
+target_compile_options(shear3d_accuracy_judgement PRIVATE -Wall -Wextra -Wpedantic)
+
 # The command-line application: build/bin/shear3d.
 add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp apps/start_state.cpp apps/cost_estimate.cpp apps/bottom_command.cpp apps/import_lammps_command.cpp
-                       apps/plan_command.cpp apps/plan_rules.cpp apps/accuracy_plan_command.cpp apps/accuracy_command.cpp apps/target_command.cpp apps/pooled_onset.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp apps/pool_command.cpp
+                       apps/plan_command.cpp apps/plan_rules.cpp apps/accuracy_plan_command.cpp apps/accuracy_command.cpp
+                       apps/accuracy/rows.cpp apps/accuracy/results.cpp apps/accuracy/knob_verdicts.cpp apps/accuracy/names.cpp
+                       apps/accuracy/markdown.cpp apps/accuracy/plot.cpp apps/target_command.cpp apps/pooled_onset.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp apps/pool_command.cpp
                        apps/figures/figure_context.cpp apps/figures/builders.cpp apps/figures/fig1.cpp
                        apps/figures/fig2.cpp apps/figures/fig3.cpp apps/figures/fig4.cpp apps/figures/fig5.cpp)
-target_link_libraries(shear3d PRIVATE shear3d_spec shear3d_io shear3d_mpi shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt
+target_link_libraries(shear3d PRIVATE shear3d_accuracy_judgement shear3d_spec shear3d_io shear3d_mpi shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_options(shear3d PRIVATE -Wall -Wextra)
 target_compile_definitions(shear3d PRIVATE SHEAR3D_SIMD_NAME="${SHEAR3D_SIMD_RESOLVED}")
