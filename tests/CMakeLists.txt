@@ -60,6 +60,7 @@ add_test(NAME accuracy_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_accura
 set_tests_properties(accuracy_study PROPERTIES LABELS cli TIMEOUT 600)
 shear3d_add_test(test_study unit SOURCES unit/test_study.cpp LIBS shear3d_spec)
 shear3d_add_test(test_accuracy_spec unit SOURCES unit/test_accuracy_spec.cpp LIBS shear3d_spec)
+shear3d_add_test(test_accuracy_judgement unit SOURCES unit/test_accuracy_judgement.cpp LIBS shear3d_accuracy_judgement)
 add_test(NAME docs_every_key COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.sh $<TARGET_FILE:shear3d>
                                      ${PROJECT_SOURCE_DIR}/experiments/README.md)
 set_tests_properties(docs_every_key PROPERTIES LABELS cli)
