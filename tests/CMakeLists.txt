@@ -40,7 +40,9 @@ shear3d_add_test(test_rotating_bottom physics SOURCES physics/test_rotating_bott
 shear3d_add_test(test_stability physics SOURCES physics/test_stability.cpp)
 # Its no-swallow case drives 300 tau at R_s = 10 d (~10 min): started first, so ctest -j overlaps the rest.
 shear3d_add_test(test_random_bottom physics COST 5000 SOURCES physics/test_random_bottom.cpp)
-shear3d_add_test(test_cell_spec unit SOURCES unit/test_cell_spec.cpp LIBS shear3d_spec)
+# The cell spec's contract, one concept a file (basics; errors; consistency; overrides, presets; identity).
+shear3d_add_test(test_cell_spec unit SOURCES unit/test_cell_spec.cpp unit/test_cell_spec_errors.cpp unit/test_cell_spec_consistency.cpp
+                                              unit/test_cell_spec_overrides.cpp unit/test_cell_spec_identity.cpp LIBS shear3d_spec)
 shear3d_add_test(test_initial_spec unit SOURCES unit/test_initial_spec.cpp LIBS shear3d_spec)
 shear3d_add_test(test_packing unit SOURCES unit/test_packing.cpp)
 shear3d_add_test(test_height_profile unit SOURCES unit/test_height_profile.cpp)
