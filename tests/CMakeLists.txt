@@ -31,7 +31,9 @@ endif()
 shear3d_add_test(test_neighbor_list unit SOURCES unit/test_neighbor_list.cpp)
 shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp)
 
-shear3d_add_test(test_io io SOURCES unit/test_io.cpp LIBS shear3d_io hdf5::hdf5)
+# The I/O layer, one concept a file (file primitives; run files; their raw layout; checkpoints; H5MD snapshots).
+shear3d_add_test(test_io io SOURCES unit/test_io.cpp unit/test_io_run_file.cpp unit/test_io_run_file_layout.cpp unit/test_io_checkpoint.cpp
+                                    unit/test_io_snapshots.cpp LIBS shear3d_io hdf5::hdf5)
 shear3d_add_test(test_lammps_data io SOURCES unit/test_lammps_data.cpp LIBS shear3d_io)
 shear3d_add_test(test_omega_binning unit SOURCES unit/test_omega_binning.cpp)
 shear3d_add_test(test_blocking unit SOURCES unit/test_blocking.cpp)
