@@ -11,6 +11,7 @@
 
 namespace dem::test {
 
+// An HDF5 handle, closed by `closer` at the end of its scope.
 struct Raw {
   hid_t id;
   herr_t (*closer)(hid_t);
