@@ -31,7 +31,9 @@ endif()
 shear3d_add_test(test_neighbor_list unit SOURCES unit/test_neighbor_list.cpp)
 shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp)
 
-shear3d_add_test(test_io io SOURCES unit/test_io.cpp LIBS shear3d_io hdf5::hdf5)
+# The I/O layer, one concept a file (file primitives; run files; their raw layout; checkpoints; H5MD snapshots).
+shear3d_add_test(test_io io SOURCES unit/test_io.cpp unit/test_io_run_file.cpp unit/test_io_run_file_layout.cpp unit/test_io_checkpoint.cpp
+                                    unit/test_io_snapshots.cpp LIBS shear3d_io hdf5::hdf5)
 shear3d_add_test(test_lammps_data io SOURCES unit/test_lammps_data.cpp LIBS shear3d_io)
 shear3d_add_test(test_omega_binning unit SOURCES unit/test_omega_binning.cpp)
 shear3d_add_test(test_blocking unit SOURCES unit/test_blocking.cpp)
@@ -41,7 +43,9 @@ shear3d_add_test(test_stability physics SOURCES physics/test_stability.cpp)
 shear3d_add_test(test_energy_budget physics COST 3000 SOURCES physics/test_energy_budget.cpp)
 # Its no-swallow case drives 300 tau at R_s = 10 d (~10 min): started first, so ctest -j overlaps the rest.
 shear3d_add_test(test_random_bottom physics COST 5000 SOURCES physics/test_random_bottom.cpp)
-shear3d_add_test(test_cell_spec unit SOURCES unit/test_cell_spec.cpp LIBS shear3d_spec)
+# The cell spec's contract, one concept a file (basics; errors; consistency; overrides, presets; identity).
+shear3d_add_test(test_cell_spec unit SOURCES unit/test_cell_spec.cpp unit/test_cell_spec_errors.cpp unit/test_cell_spec_consistency.cpp
+                                              unit/test_cell_spec_overrides.cpp unit/test_cell_spec_identity.cpp LIBS shear3d_spec)
 shear3d_add_test(test_initial_spec unit SOURCES unit/test_initial_spec.cpp LIBS shear3d_spec)
 shear3d_add_test(test_packing unit SOURCES unit/test_packing.cpp)
 shear3d_add_test(test_height_profile unit SOURCES unit/test_height_profile.cpp)
@@ -61,6 +65,7 @@ add_test(NAME accuracy_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_accura
 set_tests_properties(accuracy_study PROPERTIES LABELS cli TIMEOUT 600)
 shear3d_add_test(test_study unit SOURCES unit/test_study.cpp LIBS shear3d_spec)
 shear3d_add_test(test_accuracy_spec unit SOURCES unit/test_accuracy_spec.cpp LIBS shear3d_spec)
+shear3d_add_test(test_accuracy_judgement unit SOURCES unit/test_accuracy_judgement.cpp LIBS shear3d_accuracy_judgement)
 add_test(NAME docs_every_key COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.sh $<TARGET_FILE:shear3d>
                                      ${PROJECT_SOURCE_DIR}/experiments/README.md)
 set_tests_properties(docs_every_key PROPERTIES LABELS cli)
