@@ -57,7 +57,9 @@ std::string markdown(const std::vector<nlohmann::ordered_json>& cases, bool long
   for (const auto& c : cases) passed += c["passed"].get<bool>() ? 1 : 0;
   md += fmt::format("{} of {} cases pass ({} form; `make hard` for the long form, `ctest -L hard` the short). "
                     "Each case is a spec in experiments/hard/ whose header says what makes it hard, the invariant and "
-                    "the tolerance's basis. *Worst* is the invariant's worst value over the run, against *limit*.\n\n",
+                    "the tolerance's basis. *Worst* is the invariant's worst value over the run, against *limit* (for a "
+                    "case that expects a stop: what tripped the guard, against the guard's limit; the cases' own "
+                    "sections say what each pair means).\n\n",
                     passed, cases.size(), long_form ? "long" : "short");
   md += "| case | scenario | expects | steps | wall (s) | worst | limit | verdict |\n|---|---|---|---:|---:|---:|---:|---|\n";
   for (const auto& c : cases)

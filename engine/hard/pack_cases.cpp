@@ -107,19 +107,14 @@ long missed_contacts(const Simulation& sim) {
 }
 
 Outcome polydisperse(const Params& params, long steps) {
-  ParticleStore p;
-  Rng rng(static_cast<std::uint64_t>(params.number("seed")));
   scene::InsertionParams ins;
   ins.container_radius = params.number("radius");
   ins.z_min = 1.0;
   ins.count = static_cast<std::size_t>(params.number("grains"));
   ins.polydispersity = params.number("polydispersity");
   ins.speed = 1.0;
-  scene::insert_grains(p, ins, rng, 0);
-  SimulationParams sp;
-  sp.walls.cylinder = walls::CylinderWall{ins.container_radius};
-  sp.walls.floor = walls::PlaneWall{0.0};
-  Simulation sim(std::move(p), sp);
+  PouredGas gas = poured_gas(ins, static_cast<std::uint64_t>(params.number("seed")), 1e-4);
+  Simulation sim(std::move(gas.grains), gas.params);
   Outcome o;
   o.invariant = "no touching pair missing from the neighbour list (brute force over all pairs), at every check";
   const long every = std::max(1L, steps / static_cast<long>(params.number("checks")));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "sim/observer.hpp"
 
 namespace dem::hard {
@@ -27,6 +28,16 @@ scene::CellConfig small_cell(const Params& params) {
   c.omega = params.number("omega");
   c.seed = static_cast<std::uint64_t>(params.number("seed"));
   return c;
+}
+
+PouredGas poured_gas(const scene::InsertionParams& ins, std::uint64_t seed, double dt) {
+  PouredGas gas;
+  Rng rng(seed);
+  scene::insert_grains(gas.grains, ins, rng, 0);
+  gas.params.dt = dt;
+  gas.params.walls.cylinder = walls::CylinderWall{ins.container_radius};
+  gas.params.walls.floor = walls::PlaneWall{0.0};
+  return gas;
 }
 
 bool all_finite(const ParticleStore& p) {

@@ -8,6 +8,7 @@
 
 #include "hard/hard_case.hpp"
 #include "scene/cell_config.hpp"
+#include "scene/insertion.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem::hard {
@@ -30,6 +31,14 @@ struct Watch {
   long steps = 0;                     // steps completed
   std::optional<std::string> stop;    // the diagnosis, if the run stopped
 };
+
+// A gas to pour: the grains scene::insert_grains places for `ins` (seeded with `seed`), in a cylinder of
+// radius ins.container_radius with a floor at z = 0, the paper's law at time step dt.
+struct PouredGas {
+  ParticleStore grains;
+  SimulationParams params;
+};
+PouredGas poured_gas(const scene::InsertionParams& ins, std::uint64_t seed, double dt);
 
 // Runs `steps`, watching every step (an observer: the run's bits are those of an unwatched run); a stop
 // (StabilityError) ends the run and is recorded in Watch::stop.

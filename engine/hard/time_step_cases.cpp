@@ -23,22 +23,16 @@ struct Trial {
 };
 
 Trial trial(const Params& params, double dt) {
-  ParticleStore p;
-  Rng rng(static_cast<std::uint64_t>(params.number("seed")));
   scene::InsertionParams ins;
   ins.container_radius = params.number("radius");
   ins.z_min = 0.6;
   ins.count = static_cast<std::size_t>(params.number("grains"));
   ins.speed = params.number("speed");
-  scene::insert_grains(p, ins, rng, 0);
-  SimulationParams sp;
-  sp.dt = dt;
-  sp.walls.cylinder = walls::CylinderWall{ins.container_radius};
-  sp.walls.floor = walls::PlaneWall{0.0};
+  PouredGas gas = poured_gas(ins, static_cast<std::uint64_t>(params.number("seed")), dt);
   Trial t;
   std::optional<Simulation> sim;
   const auto stop = stop_of([&] {
-    sim.emplace(std::move(p), sp);
+    sim.emplace(std::move(gas.grains), gas.params);
     sim->run(std::lround(params.number("trial_time") / dt));
   });
   t.stable = !stop;
