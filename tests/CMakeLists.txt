@@ -87,3 +87,13 @@ endforeach()
 add_test(NAME mpi_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mpi_cli.sh $<TARGET_FILE:shear3d>
                               ${PROJECT_SOURCE_DIR}/experiments/cell.toml ${MPIEXEC_EXECUTABLE})
 set_tests_properties(mpi_cli PROPERTIES LABELS mpi ENVIRONMENT "${SHEAR3D_MPI_TEST_ENV}" PROCESSORS 2 TIMEOUT 600)
+
+# Fuzzed inputs (issue 15, item 4): spec files, --set values, LAMMPS data files and HDF5 checkpoints,
+# mutated from the project's own inputs with a fixed seed. Every case is refused as located bad input or
+# accepted and valid. SHEAR3D_FUZZ_CASES=N runs N cases per format (e.g. under sanitizers); default thousands.
+function(shear3d_add_fuzz_test name)
+  shear3d_add_test(${name} fuzz ${ARGN})
+  target_compile_definitions(${name} PRIVATE SHEAR3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+shear3d_add_fuzz_test(test_fuzz_specs SOURCES fuzz/test_fuzz_cell_spec.cpp fuzz/test_fuzz_figure_spec.cpp
+                      LIBS shear3d_spec nlohmann_json::nlohmann_json)
