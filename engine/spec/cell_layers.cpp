@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "spec/cell_spec.hpp"
@@ -146,6 +147,22 @@ void apply_table(const toml::table& root, const std::string& file, Values& c, Ap
 }
 
 toml::table override_table(const std::string& text) {
+  // One key on one line: a control character is refused (a NUL would also cut every message quoting the
+  // override short, its location with it; a line break would let one --set set other keys).
+  auto control = [](unsigned char c) { return (c < 0x20 && c != '\t') || c == 0x7f; };
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (control(static_cast<unsigned char>(text[i]))) {
+      std::string shown;  // the override with its control characters as \xNN
+      for (const char c : text) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
+        shown += control(static_cast<unsigned char>(c)) ? std::string(hex) : std::string(1, c);
+      }
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[i]));
+      throw SpecError("--set '" + shown + "':1:" + std::to_string(i + 1) + ": control character " + byte +
+                      " in the override: write section.key=value on one line");
+    }
   const auto eq = text.find('=');
   const std::string label = "--set '" + text + "'";
   if (eq == std::string::npos || eq == 0)
