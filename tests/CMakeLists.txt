@@ -96,4 +96,5 @@ function(shear3d_add_fuzz_test name)
   target_compile_definitions(${name} PRIVATE SHEAR3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 shear3d_add_fuzz_test(test_fuzz_specs SOURCES fuzz/test_fuzz_cell_spec.cpp fuzz/test_fuzz_overrides.cpp
-                      fuzz/test_fuzz_figure_spec.cpp LIBS shear3d_spec nlohmann_json::nlohmann_json)
+                      fuzz/test_fuzz_figure_spec.cpp fuzz/test_fuzz_accuracy_spec.cpp
+                      LIBS shear3d_spec nlohmann_json::nlohmann_json)

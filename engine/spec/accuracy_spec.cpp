@@ -23,6 +23,9 @@ void check_keys(const toml::table& t, const std::string& file, const std::string
   }
 }
 
+// Finite and > 0 (TOML has nan and inf).
+bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+
 std::string text_of(const toml::node& n, const std::string& file, const std::string& key) {
   if (!n.is_string()) fail(n, file, key + ": expected a string");
   return *n.value<std::string>();
@@ -131,8 +134,8 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
     const toml::table* t = n->as_table();
     if (!t) fail(*n, name, "accuracy.tolerance: expected a table { observable = tolerance, ... }");
     for (auto&& [key, v] : *t) {
-      if (!(v.is_floating_point() || v.is_integer()) || !(*v.value<double>() > 0.0))
-        fail(v, name, "accuracy.tolerance." + std::string(key.str()) + ": expected a number > 0");
+      if (!(v.is_floating_point() || v.is_integer()) || !positive(*v.value<double>()))
+        fail(v, name, "accuracy.tolerance." + std::string(key.str()) + ": expected a finite number > 0");
       s.tolerance.emplace_back(std::string(key.str()), *v.value<double>());
     }
   }
@@ -152,14 +155,15 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
       if (!h->is_string()) fail(*h, name, "observable.H: expected a height relative to each row's R_s, like \"0.4R_s\"");
       ob.h_text = text_of(*h, name, "observable.H");
       const auto x = detail::relative_to_split_radius(ob.h_text);
-      if (!x || !(*x > 0.0)) fail(*h, name, "observable.H: expected a height relative to each row's R_s, like \"0.4R_s\"");
+      if (!x || !positive(*x)) fail(*h, name, "observable.H: expected a height relative to each row's R_s, like \"0.4R_s\"");
       ob.h_over_rs = *x;
     } else if (!ob.sweep) {
       fail(o, name, "observable '" + ob.name + "' needs H (\"0.4R_s\")");
     }
     for (const char* k : {"paper", "paper_error"})
       if (const toml::node* p = (*t)[k].node()) {
-        if (!(p->is_floating_point() || p->is_integer())) fail(*p, name, std::string("observable.") + k + ": expected a number");
+        if (!(p->is_floating_point() || p->is_integer()) || !std::isfinite(*p->value<double>()))
+          fail(*p, name, std::string("observable.") + k + ": expected a finite number");
         (std::string(k) == "paper" ? ob.paper : ob.paper_error) = *p->value<double>();
         if (std::string(k) == "paper") ob.has_paper = true;
         else if (!(ob.paper_error >= 0.0)) fail(*p, name, "observable.paper_error: expected a number >= 0");
@@ -209,15 +213,15 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
       for (auto& row : knob.rows) row.sweep_reference = row.reference;
     }
     if (const toml::node* e = (*t)["extrapolate_to"].node()) {
-      if (!(e->is_floating_point() || e->is_integer()) || !(*e->value<double>() > 0.0))
-        fail(*e, name, "knob.extrapolate_to: expected the R_s (d) to extrapolate to, > 0");
+      if (!(e->is_floating_point() || e->is_integer()) || !positive(*e->value<double>()))
+        fail(*e, name, "knob.extrapolate_to: expected the R_s (d) to extrapolate to, finite and > 0");
       knob.extrapolate_to = *e->value<double>();
     }
     if (const toml::node* c = (*t)["claim"].node()) knob.claim = text_of(*c, name, "knob.claim");
     if (const toml::node* c = (*t)["claim_tolerance"].node()) {
       if (knob.claim.empty()) fail(*c, name, "knob.claim_tolerance without a claim");
-      if (!(c->is_floating_point() || c->is_integer()) || !(*c->value<double>() > 0.0))
-        fail(*c, name, "knob.claim_tolerance: expected a fraction > 0");
+      if (!(c->is_floating_point() || c->is_integer()) || !positive(*c->value<double>()))
+        fail(*c, name, "knob.claim_tolerance: expected a finite fraction > 0");
       knob.claim_tolerance = *c->value<double>();
     } else if (!knob.claim.empty()) {
       fail(*(*t)["claim"].node(), name, "knob.claim needs claim_tolerance (the relative change it allows)");
