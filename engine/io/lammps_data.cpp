@@ -270,6 +270,14 @@ class Reader {
       fail(line_, "atom-type " + std::to_string(a.type) + " has no family in the LAMMPS type map");
     if (!(a.diameter > 0.0)) fail(line_, "diameter must be > 0 (point particles are not supported)");
     if (!(a.density > 0.0)) fail(line_, "density must be > 0");
+    // The mass and inertia the store gets, and their inverses, must be finite numbers > 0: an extreme
+    // diameter or density (1e300, 1e-320) overflows or underflows them.
+    const double m = mass_from_density(a.density, a.diameter), inertia = grain_inertia(m, a.diameter);
+    if (!(std::isfinite(m) && m > 0.0 && std::isfinite(1.0 / m) && std::isfinite(inertia) && inertia > 0.0 &&
+          std::isfinite(1.0 / inertia)))
+      fail(line_, "diameter " + std::string(c[2]) + " and density " + std::string(c[3]) + " give the mass " +
+                      std::to_string(m) + " (density * pi/6 * d^3) and the moment of inertia " + std::to_string(inertia) +
+                      ": both must be finite and > 0, with finite inverses");
     if (static_cast<long long>(atoms_.size()) == natoms_)
       fail(line_,
            "more atoms than the header's " + std::to_string(natoms_) + " (line " + std::to_string(natoms_line_) + ")");

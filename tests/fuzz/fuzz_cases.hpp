@@ -29,6 +29,12 @@ inline int case_count(int fallback) {
   return fallback;
 }
 
+// With SHEAR3D_FUZZ_TRACE set, each case is named on stderr before it runs (to find one that crashes).
+inline void trace(const std::string& what) {
+  static const bool on = std::getenv("SHEAR3D_FUZZ_TRACE") != nullptr;
+  if (on) std::fprintf(stderr, "fuzz: %s\n", what.c_str());
+}
+
 // The experiments/ directory of the source tree (SHEAR3D_SOURCE_DIR is set by tests/CMakeLists.txt).
 inline fs::path experiments_dir() { return fs::path(SHEAR3D_SOURCE_DIR) / "experiments"; }
 
