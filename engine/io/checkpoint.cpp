@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/error.hpp"
 #include "core/revision.hpp"
 #include "io/atomic_file.hpp"
 #include "io/packing_attributes.hpp"
@@ -31,11 +32,15 @@ void put_ints(H5File& f, const std::string& path, const std::vector<T>& v) {
   f.write_int64s(path, w);
 }
 
+// Anything wrong in a file is an InputError naming the file and the dataset or attribute (the H5File
+// errors name them too, and become InputErrors in as_input below).
+[[noreturn]] void bad(const H5File& f, const std::string& what) { throw InputError(f.path().string() + ": " + what); }
+
 std::vector<Vec3> get_vec3(const H5File& f, const std::string& path) {
   std::vector<Vec3> out;
   if (!f.exists(path)) return out;
   const auto a = f.read_doubles(path);
-  if (a.dims.size() != 2 || a.dims[1] != 3) throw std::runtime_error("checkpoint: " + path + " is not [N][3]");
+  if (a.dims.size() != 2 || a.dims[1] != 3) bad(f, "dataset '" + path + "' is not [N][3]");
   out.resize(a.dims[0]);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = {a.values[3 * i], a.values[3 * i + 1], a.values[3 * i + 2]};
   return out;
@@ -99,16 +104,15 @@ H5File create_file(const std::filesystem::path& temp, const std::string& kind, c
 H5File open_file(const std::filesystem::path& path, const std::string& kind, std::string* label) {
   H5File f = H5File::open_read(path);
   if (!f.has_attribute("/", "format") || f.read_attribute_string("/", "format") != kFormat)
-    throw std::runtime_error(path.string() + ": not a shear3d checkpoint");
-  if (f.read_attribute_int64("/", "format_version") != kVersion)
-    throw std::runtime_error(path.string() + ": unsupported checkpoint version");
+    bad(f, "not a shear3d checkpoint (no attribute 'format' = \"" + std::string(kFormat) + "\" on '/')");
+  if (f.read_attribute_int64("/", "format_version") != kVersion) bad(f, "unsupported checkpoint version (attribute 'format_version' of '/')");
   if (f.read_attribute_string("/", "kind") != kind)
-    throw std::runtime_error(path.string() + ": a '" + f.read_attribute_string("/", "kind") + "' checkpoint, not '" + kind + "'");
+    bad(f, "a '" + f.read_attribute_string("/", "kind") + "' checkpoint, not '" + kind + "' (attribute 'kind' of '/')");
   if (label) *label = f.read_attribute_string("/", "label");
   return f;
 }
 
-SimulationState get_state(const H5File& f, const std::filesystem::path& path) {
+SimulationState get_state(const H5File& f) {
   SimulationState s;
   s.step = f.read_attribute_int64("/", "step");
   s.drive.omega = f.read_attribute_double("/", "drive_omega");
@@ -135,9 +139,14 @@ SimulationState get_state(const H5File& f, const std::filesystem::path& path) {
     p.wall_shear.push_back(std::move(col));
   }
   const auto n = static_cast<std::size_t>(f.read_attribute_int64("/particles", "grains"));
-  for (std::size_t sz : {p.x.size(), p.v.size(), p.w.size(), p.f.size(), p.t.size(), p.x_ref.size(), p.radius.size(),
-                         p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.id.size(), p.family.size()})
-    if (sz != n) throw std::runtime_error(path.string() + ": particle columns have inconsistent lengths");
+  const std::pair<const char*, std::size_t> columns[] = {
+      {"x", p.x.size()}, {"v", p.v.size()}, {"w", p.w.size()}, {"f", p.f.size()}, {"t", p.t.size()},
+      {"x_ref", p.x_ref.size()}, {"radius", p.radius.size()}, {"mass", p.mass.size()}, {"inv_mass", p.inv_mass.size()},
+      {"inv_inertia", p.inv_inertia.size()}, {"id", p.id.size()}, {"family", p.family.size()}};
+  for (const auto& [name, size] : columns)
+    if (size != n)
+      bad(f, "dataset '/particles/" + std::string(name) + "' has " + std::to_string(size) + " rows, but attribute 'grains' of '/particles' says " +
+                 std::to_string(n) + (size == 0 ? " (missing?)" : ""));
   s.neighbors.first = get_ints<std::uint32_t>(f, "/neighbors/first");
   s.neighbors.second = get_ints<std::uint32_t>(f, "/neighbors/second");
   s.neighbors.shear = get_vec3(f, "/neighbors/shear");
@@ -198,6 +207,19 @@ measure::BlockRatio::State get_block(const H5File& f, const std::string& g) {
   return b;
 }
 
+// Runs a read; the H5File errors (which name the file and the object) become InputErrors: a file that
+// cannot be read as a checkpoint is bad input.
+template <class Read>
+auto as_input(Read read) {
+  try {
+    return read();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+}
+
 // /field attribute `accumulators`: 2 since the blocking analysis (absent before). The averages of an
 // older checkpoint cannot be continued.
 constexpr std::int64_t kFieldAccumulators = 3;  // 3: with the height profiles
@@ -215,8 +237,10 @@ void write_checkpoint(const std::filesystem::path& path, const SimulationState& 
 }
 
 SimulationState read_checkpoint(const std::filesystem::path& path, std::string* label) {
-  const H5File f = open_file(path, "simulation", label);
-  return get_state(f, path);
+  return as_input([&] {
+    const H5File f = open_file(path, "simulation", label);
+    return get_state(f);
+  });
 }
 
 void write_cell_checkpoint(const std::filesystem::path& path, const scene::CellCheckpoint& k, const std::string& label) {
@@ -253,37 +277,39 @@ void write_cell_checkpoint(const std::filesystem::path& path, const scene::CellC
 }
 
 scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, std::string* label) {
-  const H5File f = open_file(path, "cell", label);
-  scene::CellCheckpoint k;
-  k.sim = get_state(f, path);
-  k.stage = f.read_attribute_string("/protocol", "stage");
-  k.transient_end_step = f.read_attribute_int64("/protocol", "transient_end_step");
-  k.average_end_step = f.read_attribute_int64("/protocol", "average_end_step");
-  k.packing = read_packing_attributes(f, "/protocol");
-  k.settle.time = f.read_attribute_double("/protocol", "settle_time");
-  k.settle.ke_per_grain = f.read_attribute_double("/protocol", "settle_ke_per_grain");
-  if (f.has_attribute("/protocol", "settle_wall_s")) k.settle.wall_s = f.read_attribute_double("/protocol", "settle_wall_s");
-  if (f.has_attribute("/protocol", "settle_cpu_s")) k.settle.cpu_s = f.read_attribute_double("/protocol", "settle_cpu_s");
-  k.field.samples = f.read_attribute_int64("/field", "samples");
-  const std::int64_t accumulators =
-      f.has_attribute("/field", "accumulators") ? f.read_attribute_int64("/field", "accumulators") : 1;
-  if (k.stage == "average" && accumulators != kFieldAccumulators)
-    throw std::runtime_error(path.string() + ": its averages were written by an older shear3d (without the blocking "
-                             "analysis or the height profiles) and cannot be resumed");
-  k.field.field = get_block(f, "/field/field");
-  k.field.surface = get_block(f, "/field/surface");
-  k.field.axial = get_block(f, "/field/axial");
-  k.field.torque = get_block(f, "/field/torque");
-  k.field.volume = get_doubles(f, "/field/volume");
-  k.field.field_count = get_doubles(f, "/field/field_count");
-  k.field.surface_count = get_doubles(f, "/field/surface_count");
-  k.field.axial_count = get_doubles(f, "/field/axial_count");
-  if (k.stage == "average") {
-    k.field.heights.samples = f.read_attribute_int64("/field", "height_samples");
-    k.field.heights.volume = get_doubles(f, "/field/height_volume");
-    k.field.heights.centres = get_doubles(f, "/field/height_centres");
-  }
-  return k;
+  return as_input([&] {
+    const H5File f = open_file(path, "cell", label);
+    scene::CellCheckpoint k;
+    k.sim = get_state(f);
+    k.stage = f.read_attribute_string("/protocol", "stage");
+    k.transient_end_step = f.read_attribute_int64("/protocol", "transient_end_step");
+    k.average_end_step = f.read_attribute_int64("/protocol", "average_end_step");
+    k.packing = read_packing_attributes(f, "/protocol");
+    k.settle.time = f.read_attribute_double("/protocol", "settle_time");
+    k.settle.ke_per_grain = f.read_attribute_double("/protocol", "settle_ke_per_grain");
+    if (f.has_attribute("/protocol", "settle_wall_s")) k.settle.wall_s = f.read_attribute_double("/protocol", "settle_wall_s");
+    if (f.has_attribute("/protocol", "settle_cpu_s")) k.settle.cpu_s = f.read_attribute_double("/protocol", "settle_cpu_s");
+    k.field.samples = f.read_attribute_int64("/field", "samples");
+    const std::int64_t accumulators =
+        f.has_attribute("/field", "accumulators") ? f.read_attribute_int64("/field", "accumulators") : 1;
+    if (k.stage == "average" && accumulators != kFieldAccumulators)
+      bad(f, "its averages were written by an older shear3d (without the blocking analysis or the height profiles) and "
+             "cannot be resumed (attribute 'accumulators' of '/field')");
+    k.field.field = get_block(f, "/field/field");
+    k.field.surface = get_block(f, "/field/surface");
+    k.field.axial = get_block(f, "/field/axial");
+    k.field.torque = get_block(f, "/field/torque");
+    k.field.volume = get_doubles(f, "/field/volume");
+    k.field.field_count = get_doubles(f, "/field/field_count");
+    k.field.surface_count = get_doubles(f, "/field/surface_count");
+    k.field.axial_count = get_doubles(f, "/field/axial_count");
+    if (k.stage == "average") {
+      k.field.heights.samples = f.read_attribute_int64("/field", "height_samples");
+      k.field.heights.volume = get_doubles(f, "/field/height_volume");
+      k.field.heights.centres = get_doubles(f, "/field/height_centres");
+    }
+    return k;
+  });
 }
 
 }  // namespace dem::io

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/h5_file.hpp"
@@ -427,6 +428,44 @@ TEST_F(IoTest, AveragingCheckpointOfAnOlderShear3dIsRefused) {
       EXPECT_NO_THROW((void)dem::io::read_cell_checkpoint(file));
     }
   }
+}
+
+TEST_F(IoTest, UnreadableCheckpointIsAnInputErrorNamingFileAndObject) {
+  // Found by the checkpoint fuzzer (tests/fuzz): HDF5's errors (a truncated file, a missing attribute, a
+  // dataset of strings) and the reader's own left read_cell_checkpoint as std::runtime_errors, so
+  // `shear3d export-lammps` exited 1, not 2 (bad input). Each is now an InputError naming the file and
+  // the dataset or attribute.
+  dem::scene::CellCheckpoint k;
+  k.stage = "final";
+  k.sim.particles.add({0.0, 0.0, 1.0}, {}, 1.0, dem::Family::mobile, 0);
+  const fs::path file = dir_ / "state.h5";
+  auto message = [&] {
+    try {
+      (void)dem::io::read_cell_checkpoint(file);
+    } catch (const dem::InputError& e) {
+      return std::string(e.what());
+    } catch (const std::exception& e) {
+      return std::string("not an InputError: ") + e.what();
+    }
+    return std::string("accepted");
+  };
+  dem::io::write_cell_checkpoint(file, k);
+  const auto size = fs::file_size(file);
+  fs::resize_file(file, size / 2);
+  EXPECT_EQ(message().rfind("HDF5 (" + file.string() + "): cannot open file", 0), 0u) << message();
+  dem::io::write_cell_checkpoint(file, k);
+  {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    Raw f{H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+    ASSERT_GE(H5Adelete_by_name(f.id, "/protocol", "settle_time", H5P_DEFAULT), 0);
+  }
+  EXPECT_NE(message().find("cannot open attribute 'settle_time' of '/protocol'"), std::string::npos) << message();
+  dem::io::write_cell_checkpoint(file, k);
+  {
+    Raw f{H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+    ASSERT_GE(H5Ldelete(f.id, "/particles/mass", H5P_DEFAULT), 0);
+  }
+  EXPECT_EQ(message(), file.string() + ": dataset '/particles/mass' has 0 rows, but attribute 'grains' of '/particles' says 1 (missing?)");
 }
 
 TEST_F(IoTest, RunFileWriteLeavesNoTempAndReplacesAnOldFile) {
