@@ -99,3 +99,4 @@ shear3d_add_fuzz_test(test_fuzz_specs SOURCES fuzz/test_fuzz_cell_spec.cpp fuzz/
                       fuzz/test_fuzz_figure_spec.cpp fuzz/test_fuzz_accuracy_spec.cpp
                       LIBS shear3d_spec nlohmann_json::nlohmann_json)
 shear3d_add_fuzz_test(test_fuzz_lammps SOURCES fuzz/test_fuzz_lammps.cpp LIBS shear3d_io)
+shear3d_add_fuzz_test(test_fuzz_checkpoint SOURCES fuzz/test_fuzz_checkpoint.cpp LIBS shear3d_io hdf5::hdf5)
