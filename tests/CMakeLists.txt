@@ -100,3 +100,7 @@ shear3d_add_fuzz_test(test_fuzz_specs SOURCES fuzz/test_fuzz_cell_spec.cpp fuzz/
                       LIBS shear3d_spec nlohmann_json::nlohmann_json)
 shear3d_add_fuzz_test(test_fuzz_lammps SOURCES fuzz/test_fuzz_lammps.cpp LIBS shear3d_io)
 shear3d_add_fuzz_test(test_fuzz_checkpoint SOURCES fuzz/test_fuzz_checkpoint.cpp LIBS shear3d_io hdf5::hdf5)
+# The same through the built binary: exit code 2, the file named, no output left behind.
+shear3d_add_fuzz_test(test_fuzz_cli SOURCES fuzz/test_fuzz_cli.cpp LIBS shear3d_spec shear3d_io)
+target_compile_definitions(test_fuzz_cli PRIVATE SHEAR3D_BIN="$<TARGET_FILE:shear3d>")
+add_dependencies(test_fuzz_cli shear3d)
