@@ -100,6 +100,19 @@ inline bool located_line(const std::string& message, const std::string& file, lo
   return line >= 1 && line <= max_line + 1;
 }
 
+// "--set '<override>'" as the spec parser names an override in its messages: control characters, which
+// it refuses, shown as \xNN.
+inline std::string set_label(const std::string& o) {
+  std::string s = "--set '";
+  for (const char c : o) {
+    const auto u = static_cast<unsigned char>(c);
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "\\x%02x", u);
+    s += (u < 0x20 && u != '\t') || u == 0x7f ? std::string(hex) : std::string(1, c);
+  }
+  return s + "'";
+}
+
 inline long line_count(const std::string& text) {
   long n = 0;
   for (char c : text) n += c == '\n';

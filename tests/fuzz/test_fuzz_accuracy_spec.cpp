@@ -110,7 +110,7 @@ TEST(FuzzAccuracySpec, MutatedStudiesAreRefusedLocatedOrValid) {
     } catch (const InputError& e) {
       bool ok = located_line_col(e.what(), cell, line_count(cell_text));
       for (const auto& l : layers) ok = ok || located_line_col(e.what(), l.name, line_count(l.text));
-      for (const auto& o : overrides) ok = ok || located_line_col(e.what(), "--set '" + o + "'", line_count(o));
+      for (const auto& o : overrides) ok = ok || located_line_col(e.what(), set_label(o), 1);
       if (!ok) out = std::string("BUG: a row's overrides are refused without a location: ") + e.what();
     } catch (const std::exception& e) {
       out = std::string("BUG: a row's overrides threw something other than an InputError: ") + e.what();

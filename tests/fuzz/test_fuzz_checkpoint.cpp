@@ -175,6 +175,7 @@ std::pair<std::string, std::string> mutate_values(const std::string& path, const
     const bool floating = class_of_dataset(f.get(), ds) == H5T_FLOAT;
     const auto dims = dims_of(f.get(), ds);
     const std::size_t n = count_of(dims);
+    if (n > (1u << 24)) return {"nothing (" + ds + " was given a huge extent already)", ""};
     std::vector<double> d(n);
     std::vector<std::int64_t> k(n);
     {

@@ -47,22 +47,10 @@ const std::vector<std::string> kUsed = {
 const std::vector<std::string> kOverrideBits = {"=", ".", "geometry.", ".split_radius", "geometry.split_radius=",
                                                 "[geometry]", "\n", "a.b.c=1", "x=1"};
 
-// The override as messages quote it: control characters as \xNN (the parser refuses them).
-std::string shown(const std::string& o) {
-  std::string s;
-  for (const char c : o) {
-    const auto u = static_cast<unsigned char>(c);
-    char hex[8];
-    std::snprintf(hex, sizeof hex, "\\x%02x", u);
-    s += (u < 0x20 && u != '\t') || u == 0x7f ? std::string(hex) : std::string(1, c);
-  }
-  return s;
-}
-
 bool located(const std::string& message, const std::vector<std::string>& overrides, const std::string& base,
              const std::string& base_text, const std::string& sweep, const std::string& sweep_text) {
   for (const auto& o : overrides)
-    if (located_line_col(message, "--set '" + o + "'", 1) || located_line_col(message, "--set '" + shown(o) + "'", 1)) return true;
+    if (located_line_col(message, set_label(o), 1)) return true;
   return located_line_col(message, base, line_count(base_text)) || located_line_col(message, sweep, line_count(sweep_text));
 }
 
