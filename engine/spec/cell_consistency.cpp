@@ -35,6 +35,32 @@ void check_consistency(const Values& v, const Applied& applied, const std::strin
        << tc << " tau and needs >= 15 steps, so dt <= " << tc / 15.0;
     bad({"integration.dt", "contact.k_n", "contact.normal_law", "grains.diameter", "grains.polydispersity"}, os.str());
   }
+  // Every time is run as a whole number of steps (CellConfig::steps, a long): at most 2^53 of them, so
+  // the counts and their sums stay exact and in range (1e300 tau, or dt = 1e-300, overflowed to negative
+  // step counts). The longest averaging is 10 x average_time without max_average_time; settling lasts
+  // at least 2 tau.
+  constexpr double kMaxSteps = 9007199254740992.0;  // 2^53
+  struct Time {
+    const char* key;
+    double value, stepped;  // as set; the time run in steps
+    const char* what;
+  };
+  const Time times[] = {
+      {"protocol.settle_max_time", c.settle_max_time, c.settle_max_time, ""},
+      {"protocol.settle_check_interval", c.settle_check_interval, c.settle_check_interval, ""},
+      {"protocol.transient_time", c.transient_time, c.transient_time, ""},
+      {"protocol.average_time", c.average_time, 10.0 * c.average_time, " (the longest averaging is 10 x average_time)"},
+      {"protocol.max_average_time", c.max_average_time, c.max_average_time, ""},
+      {"protocol.sample_interval", c.sample_interval, c.sample_interval, ""},
+      {"protocol.checkpoint_interval", c.checkpoint_interval, c.checkpoint_interval, ""},
+      {"output.snapshot_interval", c.snapshot_interval, c.snapshot_interval, ""},
+      {"integration.dt", c.dt, 2.0, " (settling lasts at least 2 tau)"}};
+  for (const Time& t : times)
+    if (!(t.stepped / c.dt <= kMaxSteps)) {
+      std::ostringstream os;
+      os << t.key << " = " << t.value << " tau: more than 2^53 steps of integration.dt = " << c.dt << " tau" << t.what;
+      bad({t.key, "integration.dt"}, os.str());
+    }
   if (c.contact.viscous() && c.contact.gamma_t == 0.0 && (c.contact.mu > 0.0 || c.contact.mu_wall > 0.0))
     bad({"contact.tangential", "contact.gamma_t"},
         "contact.tangential = \"viscous\" has no spring: its friction is gamma_t m_eff v_t, so it needs contact.gamma_t > 0");

@@ -53,6 +53,12 @@ void check_valid(const spec::ResolvedSpec& r, Tally& tally, const std::string& m
   for (const double x : {c.split_radius, c.outer_radius, c.fill_height, c.dt, c.skin, c.contact.k_n, c.contact.k_t, c.omega,
                          c.gravity, c.average_time, c.sample_interval, r.initial.pack_height})
     if (!std::isfinite(x)) return tally.bug("accepted a non-finite value", mutation, input);
+  // Every time is run as a whole number of steps (CellConfig::steps): the counts must be >= 0, not overflowed.
+  for (const double t : {c.settle_max_time, c.settle_check_interval, c.transient_time, c.average_time, c.sample_interval,
+                         c.max_average_time, c.checkpoint_interval, c.snapshot_interval, 10.0 * c.average_time, 2.0})
+    if (c.steps(t) < 0 || static_cast<double>(c.steps(t)) > 2.0 * t / c.dt + 1.0)
+      return tally.bug("accepted a time whose step count overflows (" + std::to_string(t) + " tau at dt = " + std::to_string(c.dt) + ")",
+                       mutation, input);
   for (const double h : r.sweep_heights)
     if (!(std::isfinite(h) && h > 0.0)) return tally.bug("accepted a sweep height that is not finite and > 0", mutation, input);
   try {
@@ -62,6 +68,32 @@ void check_valid(const spec::ResolvedSpec& r, Tally& tally, const std::string& m
     return tally.bug(std::string("accepted, but its simulation cannot be set up: ") + e.what(), mutation, input);
   }
   tally.accepted();
+}
+
+// Inputs the fuzzer found accepted, fixed at the parser: times that overflow the step counter
+// (`shear3d check` printed "average -9223372036854775808" steps).
+TEST(FuzzCellSpec, Regressions) {
+  const fs::path exp = experiments_dir();
+  const std::string cell = (exp / "cell.toml").string(), text = slurp(cell);
+  const std::string smoke = (exp / "presets" / "smoke.toml").string();
+  auto error_of = [&](const std::string& preset, const std::vector<std::string>& overrides) {
+    try {
+      (void)spec::parse_cell_spec(text, cell, overrides, {{preset, smoke}});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string preset = slurp(smoke);
+  std::string big = preset;
+  big.replace(big.find("average_time = 80.0"), 19, "average_time = 1e18");
+  EXPECT_EQ(error_of(big, {}), smoke + ":13:16: protocol.average_time = 1e+18 tau: more than 2^53 steps of integration.dt = 0.0005 tau "
+                                       "(the longest averaging is 10 x average_time)");
+  std::string tiny = preset;
+  tiny.replace(tiny.find("dt = 5.0e-4"), 11, "dt = 1e-308");
+  EXPECT_EQ(error_of(tiny, {}).rfind(smoke + ":9:6: protocol.settle_max_time = 200 tau: more than 2^53 steps", 0), 0u) << error_of(tiny, {});
+  EXPECT_EQ(error_of(preset, {"protocol.transient_time=1e300"}).rfind("--set 'protocol.transient_time=1e300':1:25: protocol.transient_time", 0), 0u)
+      << error_of(preset, {"protocol.transient_time=1e300"});
 }
 
 TEST(FuzzCellSpec, MutatedLayersAreRefusedLocatedOrValid) {
