@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "spec/cell_spec.hpp"
@@ -25,6 +26,13 @@ void check_keys(const toml::table& t, const std::string& file, const std::string
 
 // Finite and > 0 (TOML has nan and inf).
 bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+
+// A number node's value; nullopt for any other node, and for an integer no double holds exactly (such
+// as 9223372036854775807: toml++ then gives no value, which was dereferenced all the same).
+std::optional<double> number(const toml::node& n) {
+  if (!(n.is_floating_point() || n.is_integer())) return std::nullopt;
+  return n.value<double>();
+}
 
 std::string text_of(const toml::node& n, const std::string& file, const std::string& key) {
   if (!n.is_string()) fail(n, file, key + ": expected a string");
@@ -97,10 +105,10 @@ AccuracyRowSpec& row_named(std::vector<AccuracyRowSpec>& rows, const toml::node&
   for (auto& r : rows) {
     if (r.label == s) return r;
     // 2e5 and 200000.0 name the same value
-    if ((n.is_floating_point() || n.is_integer())) {
+    if (const auto value = number(n)) {
       double x = 0.0;
       const auto res = std::from_chars(r.label.data(), r.label.data() + r.label.size(), x);
-      if (res.ec == std::errc() && res.ptr == r.label.data() + r.label.size() && x == *n.value<double>()) return r;
+      if (res.ec == std::errc() && res.ptr == r.label.data() + r.label.size() && x == *value) return r;
     }
   }
   fail(n, file, "knob '" + knob + "' has no value or label '" + s + "'");
@@ -134,9 +142,9 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
     const toml::table* t = n->as_table();
     if (!t) fail(*n, name, "accuracy.tolerance: expected a table { observable = tolerance, ... }");
     for (auto&& [key, v] : *t) {
-      if (!(v.is_floating_point() || v.is_integer()) || !positive(*v.value<double>()))
-        fail(v, name, "accuracy.tolerance." + std::string(key.str()) + ": expected a finite number > 0");
-      s.tolerance.emplace_back(std::string(key.str()), *v.value<double>());
+      const auto x = number(v);
+      if (!x || !positive(*x)) fail(v, name, "accuracy.tolerance." + std::string(key.str()) + ": expected a finite number > 0");
+      s.tolerance.emplace_back(std::string(key.str()), *x);
     }
   }
   const toml::array* observables = root["observable"].as_array();
@@ -162,9 +170,9 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
     }
     for (const char* k : {"paper", "paper_error"})
       if (const toml::node* p = (*t)[k].node()) {
-        if (!(p->is_floating_point() || p->is_integer()) || !std::isfinite(*p->value<double>()))
-          fail(*p, name, std::string("observable.") + k + ": expected a finite number");
-        (std::string(k) == "paper" ? ob.paper : ob.paper_error) = *p->value<double>();
+        const auto x = number(*p);
+        if (!x || !std::isfinite(*x)) fail(*p, name, std::string("observable.") + k + ": expected a finite number");
+        (std::string(k) == "paper" ? ob.paper : ob.paper_error) = *x;
         if (std::string(k) == "paper") ob.has_paper = true;
         else if (!(ob.paper_error >= 0.0)) fail(*p, name, "observable.paper_error: expected a number >= 0");
       }
@@ -213,16 +221,16 @@ AccuracySpec parse_accuracy_spec(const std::string& text, const std::string& nam
       for (auto& row : knob.rows) row.sweep_reference = row.reference;
     }
     if (const toml::node* e = (*t)["extrapolate_to"].node()) {
-      if (!(e->is_floating_point() || e->is_integer()) || !positive(*e->value<double>()))
-        fail(*e, name, "knob.extrapolate_to: expected the R_s (d) to extrapolate to, finite and > 0");
-      knob.extrapolate_to = *e->value<double>();
+      const auto x = number(*e);
+      if (!x || !positive(*x)) fail(*e, name, "knob.extrapolate_to: expected the R_s (d) to extrapolate to, finite and > 0");
+      knob.extrapolate_to = *x;
     }
     if (const toml::node* c = (*t)["claim"].node()) knob.claim = text_of(*c, name, "knob.claim");
     if (const toml::node* c = (*t)["claim_tolerance"].node()) {
       if (knob.claim.empty()) fail(*c, name, "knob.claim_tolerance without a claim");
-      if (!(c->is_floating_point() || c->is_integer()) || !positive(*c->value<double>()))
-        fail(*c, name, "knob.claim_tolerance: expected a finite fraction > 0");
-      knob.claim_tolerance = *c->value<double>();
+      const auto x = number(*c);
+      if (!x || !positive(*x)) fail(*c, name, "knob.claim_tolerance: expected a finite fraction > 0");
+      knob.claim_tolerance = *x;
     } else if (!knob.claim.empty()) {
       fail(*(*t)["claim"].node(), name, "knob.claim needs claim_tolerance (the relative change it allows)");
     }

@@ -74,6 +74,12 @@ TEST(FuzzAccuracySpec, Regressions) {
   EXPECT_EQ(error_of("extrapolate_to = 29.2", "extrapolate_to = inf"),
             f + ":42:18: knob.extrapolate_to: expected the R_s (d) to extrapolate to, finite and > 0");
   EXPECT_EQ(error_of("claim_tolerance = 0.25", "claim_tolerance = inf"), f + ":72:19: knob.claim_tolerance: expected a finite fraction > 0");
+  // An integer no double holds: toml++ gives no value, which was dereferenced (undefined behaviour:
+  // accepted or refused depending on the build).
+  EXPECT_EQ(error_of("W_over_Rs = 0.08", "W_over_Rs = -9223372036854775808"),
+            f + ":12:47: accuracy.tolerance.W_over_Rs: expected a finite number > 0");
+  EXPECT_EQ(error_of("sweep = [4.5, 6]", "sweep = [9223372036854775807, 6]"),
+            f + ":41:10: knob 'size' has no value or label '9223372036854775807'");
 }
 
 TEST(FuzzAccuracySpec, MutatedStudiesAreRefusedLocatedOrValid) {
@@ -137,7 +143,9 @@ TEST(FuzzAccuracySpec, MutatedStudiesAreRefusedLocatedOrValid) {
           if (const std::string e = resolve_row(s, r); e.rfind("BUG: ", 0) == 0 && why.empty()) why = e;
       if (!why.empty()) tally.bug(why, mutation, text);
       else tally.accepted();
+      trace(mutation + ": accepted");
     } catch (const InputError& e) {
+      trace(mutation + ": " + e.what());
       if (located_line_col(e.what(), name, line_count(text))) tally.refused();
       else tally.bug(std::string("refused without a location: ") + e.what(), mutation, text);
     } catch (const std::exception& e) {
