@@ -36,6 +36,10 @@ void put_ints(H5File& f, const std::string& path, const std::vector<T>& v) {
   f.write_int64s(path, w);
 }
 
+// Step numbers (and counts of steps) are at most 2^53, as a spec's times are (spec/cell_consistency.cpp):
+// a run continues from them without overflowing.
+constexpr std::int64_t kMaxSteps = std::int64_t{1} << 53;
+
 // Reading is checked: anything wrong in a file is an InputError naming the file and the dataset or
 // attribute (the H5File errors name them too, and become InputErrors in as_input below).
 [[noreturn]] void bad(const H5File& f, const std::string& what) { throw InputError(f.path().string() + ": " + what); }
@@ -171,10 +175,10 @@ H5File open_file(const std::filesystem::path& path, const std::string& kind, std
 // contact histories for all pairs and walls or for none.
 SimulationState get_state(const H5File& f) {
   SimulationState s;
-  s.step = get_count(f, "/", "step", 0);
+  s.step = get_count(f, "/", "step", 0, kMaxSteps);
   s.drive.omega = get_finite(f, "/", "drive_omega");
   s.drive.start_step = get_count(f, "/", "drive_start_step", -1, s.step);
-  s.rebuilds_since_sort = get_count(f, "/", "rebuilds_since_sort", 0);
+  s.rebuilds_since_sort = get_count(f, "/", "rebuilds_since_sort", 0, kMaxSteps);
   // Every grain takes well over 8 bytes of the file: a larger count is damage (and no allocation is made for it).
   std::error_code ec;
   const auto file_bytes = static_cast<std::int64_t>(std::filesystem::file_size(f.path(), ec));
@@ -235,7 +239,7 @@ SimulationState get_state(const H5File& f) {
   s.neighbors.second = get_ints<std::uint32_t>(f, "/neighbors/second", 0, static_cast<std::int64_t>(n) - 1);
   s.neighbors.shear = get_vec3(f, "/neighbors/shear");
   s.neighbors.x_at_build = get_vec3(f, "/neighbors/x_at_build");
-  s.neighbors.builds = get_count(f, "/", "neighbor_builds", 0);
+  s.neighbors.builds = get_count(f, "/", "neighbor_builds", 0, kMaxSteps);
   const auto& nb = s.neighbors;
   for (const auto& [name, size] : {std::pair<const char*, std::size_t>{"first", nb.first.size()}, {"second", nb.second.size()}})
     if (size != static_cast<std::size_t>(pairs))
@@ -392,8 +396,8 @@ scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, st
     k.stage = f.read_attribute_string("/protocol", "stage");
     if (k.stage != "pack" && k.stage != "transient" && k.stage != "average" && k.stage != "final")
       bad(f, "attribute 'stage' of '/protocol' is '" + k.stage + "', not pack, transient, average or final");
-    k.transient_end_step = get_count(f, "/protocol", "transient_end_step", 0);
-    k.average_end_step = get_count(f, "/protocol", "average_end_step", k.transient_end_step);
+    k.transient_end_step = get_count(f, "/protocol", "transient_end_step", 0, kMaxSteps);
+    k.average_end_step = get_count(f, "/protocol", "average_end_step", k.transient_end_step, kMaxSteps);
     k.packing = read_packing_attributes(f, "/protocol");
     for (const auto& [name, x] : {std::pair<const char*, double>{"bulk_fraction", k.packing.bulk_fraction},
                                   {"surface_height", k.packing.surface_height}, {"top_centre", k.packing.top_centre}})

@@ -377,8 +377,10 @@ class FuzzCheckpoint : public ::testing::Test {
       } catch (const StabilityError&) {  // a clean diagnosis of a state that cannot run
       }
       tally.accepted();
+      trace("accepted");
     } catch (const InputError& e) {
       const std::string msg = e.what();
+      trace(msg);
       if (msg.find(file.string()) == std::string::npos)
         tally.bug("refused without naming the file: " + msg, mutation, "");
       else if (!object.empty() && msg.find('\'') == std::string::npos && msg.find("attribute") == std::string::npos)
@@ -481,6 +483,10 @@ TEST_F(FuzzCheckpoint, Regressions) {
             std::string::npos);
   // A pair of a grain the file does not have: Simulation threw std::invalid_argument.
   EXPECT_NE(refusal("average.h5", set_element("/neighbors/second", 0, 1e6)).find("dataset '/neighbors/second': element 0"),
+            std::string::npos);
+  // step = 2^63 - 1: the next step overflowed the step counter (UBSan: signed integer overflow).
+  EXPECT_NE(refusal("state.h5", [&](hid_t f) { put_attr(f, "/", "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &huge); })
+                .find("attribute 'step' of '/' is 9223372036854775807, outside 0..9007199254740992"),
             std::string::npos);
   // A dataset claiming 2^40 rows (no data): std::bad_alloc while reading it.
   EXPECT_NE(refusal("state.h5", [](hid_t f) { put_doubles(f, "/particles/x", {1ULL << 40, 3}, {}); })
