@@ -103,3 +103,20 @@ endforeach()
 add_test(NAME mpi_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mpi_cli.sh $<TARGET_FILE:shear3d>
                               ${PROJECT_SOURCE_DIR}/experiments/cell.toml ${MPIEXEC_EXECUTABLE})
 set_tests_properties(mpi_cli PROPERTIES LABELS mpi ENVIRONMENT "${SHEAR3D_MPI_TEST_ENV}" PROCESSORS 2 TIMEOUT 600)
+
+# Fuzzed inputs (issue 15, item 4): spec files, --set values, LAMMPS data files and HDF5 checkpoints,
+# mutated from the project's own inputs with a fixed seed. Every case is refused as located bad input or
+# accepted and valid. SHEAR3D_FUZZ_CASES=N runs N cases per format (e.g. under sanitizers); default thousands.
+function(shear3d_add_fuzz_test name)
+  shear3d_add_test(${name} fuzz ${ARGN})
+  target_compile_definitions(${name} PRIVATE SHEAR3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+shear3d_add_fuzz_test(test_fuzz_specs SOURCES fuzz/test_fuzz_cell_spec.cpp fuzz/test_fuzz_overrides.cpp
+                      fuzz/test_fuzz_figure_spec.cpp fuzz/test_fuzz_accuracy_spec.cpp
+                      LIBS shear3d_spec nlohmann_json::nlohmann_json)
+shear3d_add_fuzz_test(test_fuzz_lammps SOURCES fuzz/test_fuzz_lammps.cpp LIBS shear3d_io)
+shear3d_add_fuzz_test(test_fuzz_checkpoint SOURCES fuzz/test_fuzz_checkpoint.cpp LIBS shear3d_io hdf5::hdf5)
+# The same through the built binary: exit code 2, the file named, no output left behind.
+shear3d_add_fuzz_test(test_fuzz_cli SOURCES fuzz/test_fuzz_cli.cpp LIBS shear3d_spec shear3d_io)
+target_compile_definitions(test_fuzz_cli PRIVATE SHEAR3D_BIN="$<TARGET_FILE:shear3d>")
+add_dependencies(test_fuzz_cli shear3d)
