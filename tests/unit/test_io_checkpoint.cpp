@@ -51,7 +51,7 @@ TEST_F(IoTest, AveragingCheckpointOfAnOlderShear3dIsRefused) {
   }
 }
 
-}TEST_F(IoTest, UnreadableCheckpointIsAnInputErrorNamingFileAndObject) {
+TEST_F(IoTest, UnreadableCheckpointIsAnInputErrorNamingFileAndObject) {
   // Found by the checkpoint fuzzer (tests/fuzz): HDF5's errors (a truncated file, a missing attribute, a
   // dataset of strings) and the reader's own left read_cell_checkpoint as std::runtime_errors, so
   // `shear3d export-lammps` exited 1, not 2 (bad input). Each is now an InputError naming the file and
@@ -89,4 +89,4 @@ TEST_F(IoTest, AveragingCheckpointOfAnOlderShear3dIsRefused) {
   EXPECT_EQ(message(), file.string() + ": dataset '/particles/mass' has 0 rows, but attribute 'grains' of '/particles' says 1 (missing?)");
 }
 
-  // namespace
+}  // namespace
