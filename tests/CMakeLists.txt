@@ -13,6 +13,9 @@ function(shear3d_add_test name label)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${T_COST} DISCOVERY_TIMEOUT 60)
+  if(label MATCHES "^(unit|physics|hard|fuzz)$")
+    set_property(GLOBAL APPEND PROPERTY SHEAR3D_SANITIZER_TESTS ${name})
+  endif()
 endfunction()
 
 shear3d_add_test(test_hertz_collision physics SOURCES physics/test_hertz_collision.cpp)
@@ -75,13 +78,10 @@ set_tests_properties(smoke_preset PROPERTIES LABELS pipeline TIMEOUT 600)
 # The long ones first, so ctest -j keeps both cores busy to the end.
 set_tests_properties(smoke_preset batch_runner cli_contract accuracy_study PROPERTIES COST 1000)
 # The hard cases (experiments/hard/*.toml), each a CTest test in its short form, label hard (make hard runs
-# the long form and writes results/hard/HARD.md).
-file(GLOB SHEAR3D_HARD_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/hard/*.toml)
-foreach(case ${SHEAR3D_HARD_CASES})
-  get_filename_component(name ${case} NAME_WE)
-  add_test(NAME hard.${name} COMMAND $<TARGET_FILE:shear3d> hard ${case})
-  set_tests_properties(hard.${name} PROPERTIES LABELS hard TIMEOUT 300)
-endforeach()
+# the long form through the binary and writes results/hard/HARD.md). A new case file needs a re-configure.
+shear3d_add_test(test_hard_cases hard SOURCES physics/test_hard_cases.cpp LIBS shear3d_spec shear3d_hard)
+target_compile_definitions(test_hard_cases PRIVATE SHEAR3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/hard)
 shear3d_add_test(test_hard_spec unit SOURCES unit/test_hard_spec.cpp LIBS shear3d_spec shear3d_hard)
 
 shear3d_add_test(test_analysis unit SOURCES unit/test_analysis.cpp LIBS shear3d_analysis)
@@ -120,3 +120,9 @@ shear3d_add_fuzz_test(test_fuzz_checkpoint SOURCES fuzz/test_fuzz_checkpoint.cpp
 shear3d_add_fuzz_test(test_fuzz_cli SOURCES fuzz/test_fuzz_cli.cpp LIBS shear3d_spec shear3d_io)
 target_compile_definitions(test_fuzz_cli PRIVATE SHEAR3D_BIN="$<TARGET_FILE:shear3d>")
 add_dependencies(test_fuzz_cli shear3d)
+
+# What .ci/run builds with SHEAR3D_SANITIZE: the in-process tests of the labels it runs (not the
+# application, not the tests that call the binary).
+get_property(sanitizer_tests GLOBAL PROPERTY SHEAR3D_SANITIZER_TESTS)
+list(REMOVE_ITEM sanitizer_tests test_fuzz_cli)
+add_custom_target(sanitizer_tests DEPENDS ${sanitizer_tests})

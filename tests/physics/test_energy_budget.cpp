@@ -51,6 +51,29 @@ TEST(EnergyBudget, DrivenCellClosesToOnePercentOfTheDriveWork) {
   EXPECT_LE(std::abs(e.residual()), 0.01 * e.drive_work);
 }
 
+TEST(EnergyBudget, ResidualIsFirstOrderInDtFromTheHalfStepVelocities) {
+  // Why the driven budget closes to O(dt) and not O(dt^2): the dashpot and the Coulomb slip are evaluated
+  // with the half-step velocities v(t - dt/2) (velocity Verlet as in LAMMPS), a lag of dt/2 in every
+  // velocity-dependent force. The residual over the same 5 tau from the same settled pack must then halve
+  // with dt: the ratio 2 within [1.5, 2.7] (a second-order residual would give 4).
+  const scene::CellConfig c = small_cell();
+  const Simulation settled = scene::build_cell(c);
+  auto residual = [&](double dt) {
+    SimulationParams sp = settled.params();
+    sp.dt = dt;
+    Simulation sim(ParticleStore(settled.particles()), sp);
+    sim.start_drive(c.omega);
+    sim.enable_energy_budget();
+    sim.run(std::lround(5.0 / dt));
+    return sim.energy_budget()->residual() / sim.energy_budget()->drive_work;
+  };
+  const double coarse = residual(1e-4), fine = residual(5e-5);
+  std::printf("[measured] driven cell, 5 tau: residual / drive work %.3e at dt = 1e-4, %.3e at 5e-5 (ratio %.2f)\n",
+              coarse, fine, coarse / fine);
+  EXPECT_GT(coarse / fine, 1.5);
+  EXPECT_LT(coarse / fine, 2.7);
+}
+
 TEST(EnergyBudget, KeepingItChangesNoBit) {
   // The budget runs the one-contact force path; its forces must be the batched path's, bit for bit.
   const scene::CellConfig c = small_cell();
