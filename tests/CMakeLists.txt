@@ -123,6 +123,10 @@ add_dependencies(test_fuzz_cli shear3d)
 
 # What .ci/run builds with SHEAR3D_SANITIZE: the in-process tests of the labels it runs (not the
 # application, not the tests that call the binary).
+# Left out to keep CI under 30 minutes (each is minutes under the sanitizers; make test runs them all): the
+# fuzz tests (the same outcomes under ASan + UBSan were checked when they were written), the pair kernel's
+# other instruction sets (the same source as test_pair_kernel), and the random bottom's long runs.
 get_property(sanitizer_tests GLOBAL PROPERTY SHEAR3D_SANITIZER_TESTS)
-list(REMOVE_ITEM sanitizer_tests test_fuzz_cli)
+list(REMOVE_ITEM sanitizer_tests test_fuzz_cli test_fuzz_specs test_fuzz_lammps test_fuzz_checkpoint
+                                 test_pair_kernel_sse2 test_pair_kernel_avx2 test_random_bottom)
 add_custom_target(sanitizer_tests DEPENDS ${sanitizer_tests})
