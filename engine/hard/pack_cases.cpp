@@ -160,7 +160,7 @@ Scenario polydisperse_contacts_scenario() {
   return {"polydisperse_contacts", "a polydisperse gas poured into a cylinder, the list checked by brute force",
           {{"grains", false, 400, "", "grains"},
            {"polydispersity", false, 0.5, "", "diameters uniform in [1 - p, 1 + p] d (0.5: 1:3)"},
-           {"radius", false, 4.0, "", "cylinder radius, d"},
+           {"radius", false, 6.0, "", "cylinder radius, d"},
            {"checks", false, 20, "", "brute-force checks over the run"},
            {"seed", false, 9, "", "random seed"}},
           &polydisperse};

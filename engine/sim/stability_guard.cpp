@@ -66,7 +66,9 @@ void StabilityGuard::check_step(const ParticleStore& p, long step, double dt, co
   const double vmax = params_.max_speed;
   if (!(speed.max_v2 <= vmax * vmax)) {
     const double v = std::sqrt(speed.max_v2);
-    fail(std::isfinite(v) ? "grain speed " + std::to_string(v) + " d/tau exceeds the limit " + std::to_string(vmax)
+    fail(std::isfinite(v) ? "grain speed " + std::to_string(v) + " d/tau exceeds the limit " + std::to_string(vmax) +
+                                " (guard.max_speed: if grains this fast are physical here, as in a tall pour or a fast "
+                                "drive, raise it)"
                           : std::string("non-finite velocity (NaN or Inf)"),
          p, step, dt, speed.index, std::nullopt, v);
   }
