@@ -61,8 +61,17 @@ Outcome driven_cell(const Params& params, long steps) {
     o.kept = o.diagnosis.find("run became unstable at step") != std::string::npos &&
              (o.diagnosis.find("try dt <=") != std::string::npos || o.diagnosis.find("ground at the split") != std::string::npos);
   } else {
-    o.kept = w.finite && w.max_overlap < o.limit && w.max_radius < c.outer_radius && w.lowest > 0.0 &&
-             w.max_speed < speed_limit && closed;
+    std::string broken;
+    auto require = [&](bool ok, const std::string& what) {
+      if (!ok) broken = join(broken, what);
+    };
+    require(w.finite, "a non-finite position, velocity or spin");
+    require(w.max_overlap < o.limit, "overlap above max_overlap");
+    require(w.max_radius < c.outer_radius && w.lowest > 0.0, "a grain outside the cell");
+    require(w.max_speed < speed_limit, "a grain faster than the speed limit");
+    require(closed, "energy budget not closed to 1% of the drive work");
+    o.kept = broken.empty();
+    o.broken = broken;
   }
   return o;
 }

@@ -57,7 +57,8 @@ Verdict run_case(const CaseSpec& spec, bool long_form) {
   const std::string cause = o.diagnosis.substr(0, o.diagnosis.find('\n'));
   if (v.passed) v.summary = o.stopped ? "stopped with diagnosis" : "stable";
   else if (!expectation) v.summary = std::string("FAILED: expected ") + expect_name(spec.expect) + ", " + (o.stopped ? "stopped: " + cause : "ran to the end");
-  else v.summary = std::string("FAILED: ") + (o.stopped ? "the stop does not name the cause: " + cause : "invariant broken");
+  else v.summary = std::string("FAILED: ") + (o.stopped ? "the stop does not name the cause: " + cause
+                                                        : o.broken.empty() ? "invariant broken" : o.broken);
   return v;
 }
 

@@ -44,6 +44,7 @@ struct Outcome {
   bool kept = false;            // the invariant held (for a stopped run: the diagnosis named the cause)
   bool stopped = false;         // the run stopped with a StabilityError (or refused the input)
   std::string diagnosis;        // the stop's message
+  std::string broken;           // which part of the invariant failed, in words ("" : not said)
   long steps = 0;               // steps run
   std::vector<std::pair<std::string, double>> measured;  // further numbers worth reporting
 };
