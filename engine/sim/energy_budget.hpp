@@ -13,8 +13,10 @@
 //             summed: the Hertzian spring k_t sqrt(delta/d) of Silbert et al. (2001) is not conservative;
 // kinetic     translational and rotational, of the mobile grains; gravity -sum m g . x over them;
 // elastic     the normal springs' potential and the tangential springs' 1/2 f k_t |ds|^2.
-// Powers are integrated by the trapezoid rule over steps, so the residual of a velocity-Verlet run is
-// O(dt^2) of the work, plus the O(dt^2) per step by which the spring's v_t dt update differs from F_t . v_t dt.
+// Powers are integrated by the trapezoid rule over steps. The residual is first order in dt (measured:
+// EnergyBudget.ResidualIsFirstOrderInDt...): the dashpot and Coulomb slip are evaluated with the half-step
+// velocities of velocity Verlet, a lag of dt/2 in every velocity-dependent force. Without them (undamped,
+// frictionless) what is left is the integrator's O(dt^2) energy error.
 #pragma once
 
 #include "contact/contact_energy.hpp"

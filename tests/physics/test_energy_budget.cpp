@@ -27,9 +27,8 @@ scene::CellConfig small_cell() {
 TEST(EnergyBudget, DrivenCellClosesToOnePercentOfTheDriveWork) {
   // 10^6 steps (100 tau) of the paper's contact law in a 4 d cell, from the settled pack. Each term is
   // computed on its own (contact/contact_energy.hpp); their balance is not built in. Tolerance 1% of the
-  // drive's work: the trapezoid rule and velocity Verlet leave O(dt^2) per unit time, and the spring's
-  // discrete update differs from F_t . v_t dt by 1/2 f k_t |v_t dt|^2 a step; both are far below 1%
-  // at dt = 1e-4 (the residual printed below is the measurement).
+  // drive's work, the aim: the residual is first order in dt (the test below shows why), and at the
+  // paper's dt = 1e-4 it is a fraction of a percent (the residual printed below is the measurement).
   const scene::CellConfig c = small_cell();
   Simulation sim = scene::build_cell(c);
   sim.start_drive(c.omega);
