@@ -62,6 +62,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(figures)
+add_subdirectory(cli)
 if(SHEAR3D_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -44,47 +44,31 @@ add_library(shear3d_mpi STATIC mpi/mpi_session.cpp mpi/mpi_domain.cpp)
 target_link_libraries(shear3d_mpi PUBLIC shear3d_parallel PRIVATE MPI::MPI_CXX)
 target_compile_options(shear3d_mpi PRIVATE -Wall -Wextra)
 
-# I/O: HDF5 run files and H5MD snapshots, and LAMMPS data files (text). The only code that includes
-# hdf5.h: HDF5 is PRIVATE, so its include directories do not reach users of the io headers.
-add_library(shear3d_io STATIC
+# Files: atomic writes, text, HDF5, and reading run files and checkpoints' grains back as plain numbers.
+# Links nothing of the simulator: the figure pipeline (figures/) reads runs through it alone. HDF5 is
+# PRIVATE (the only code that includes hdf5.h is here and in shear3d_io).
+add_library(shear3d_files STATIC
   io/h5_file.cpp
   io/atomic_file.cpp
+  io/text_file.cpp
+  io/packing_attributes.cpp
+  io/run_file_reader.cpp
+  io/checkpoint_grains.cpp
+)
+target_include_directories(shear3d_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shear3d_files PRIVATE hdf5::hdf5)
+target_compile_options(shear3d_files PRIVATE -Wall -Wextra -Wpedantic)
+
+# I/O of the simulator's state: run files (writing), H5MD snapshots, checkpoints, LAMMPS data files.
+add_library(shear3d_io STATIC
   io/run_file.cpp
   io/snapshot_writer.cpp
   io/checkpoint.cpp
   io/lammps_data.cpp
   io/lammps_chunks.cpp
-  io/text_file.cpp
-  io/packing_attributes.cpp
-  io/gnuplot.cpp
-  io/png_text.cpp
-  io/pdf_info.cpp
 )
-find_package(PNG REQUIRED)
-target_link_libraries(shear3d_io PUBLIC shear3d_physics shear3d_revision PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json PNG::PNG)
+target_link_libraries(shear3d_io PUBLIC shear3d_physics shear3d_files shear3d_revision PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json)
 target_compile_options(shear3d_io PRIVATE -Wall -Wextra -Wpedantic)
-
-# Analysis: the fits and reductions of the figures. Numerics only (Eigen); no files, no specs.
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-# Off-screen rendering (OSMesa): the only code that includes GL headers.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-add_library(shear3d_render STATIC render/offscreen_canvas.cpp render/band_map.cpp render/slice_view.cpp
-                           render/cell_schematic.cpp)
-target_include_directories(shear3d_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shear3d_render PRIVATE PkgConfig::OSMESA)
-target_compile_options(shear3d_render PRIVATE -Wall -Wextra)
-
-# Tables behind the figures (numbers only; writing and plotting them is io/'s).
-add_library(shear3d_plot STATIC plot/table.cpp)
-target_include_directories(shear3d_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(shear3d_plot PRIVATE -Wall -Wextra -Wpedantic)
-
-add_library(shear3d_analysis STATIC analysis/least_squares.cpp analysis/profile_fits.cpp analysis/shear_band_theory.cpp
-                                     analysis/ensemble.cpp analysis/onset_fit.cpp analysis/line_fit.cpp analysis/pareto.cpp)
-target_include_directories(shear3d_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shear3d_analysis PRIVATE Eigen3::Eigen)
-target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)
 
 # Spec parsing: the only library that includes the TOML parser.
 add_library(shear3d_spec STATIC spec/toml_support.cpp spec/cell_keys.cpp spec/cell_layers.cpp spec/cell_consistency.cpp
@@ -106,21 +90,3 @@ add_library(shear3d_revision STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/revisi
 target_include_directories(shear3d_revision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(shear3d_revision shear3d_revision_file)
 
-# The accuracy study's judgement (deviations, verdicts against the tolerance, what refining buys): plain
-# numbers, no JSON or files, so tests/unit/test_accuracy_judgement.cpp checks it directly.
-add_library(shear3d_accuracy_judgement STATIC apps/accuracy/judgement.cpp)
-target_include_directories(shear3d_accuracy_judgement PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shear3d_accuracy_judgement PRIVATE fmt::fmt)
-target_compile_options(shear3d_accuracy_judgement PRIVATE -Wall -Wextra -Wpedantic)
-
-# The command-line application: build/bin/shear3d.
-add_executable(shear3d apps/shear3d.cpp apps/commands.cpp apps/progress.cpp apps/start_state.cpp apps/cost_estimate.cpp apps/bottom_command.cpp apps/import_lammps_command.cpp
-                       apps/plan_command.cpp apps/plan_rules.cpp apps/accuracy_plan_command.cpp apps/accuracy_command.cpp
-                       apps/accuracy/rows.cpp apps/accuracy/results.cpp apps/accuracy/knob_verdicts.cpp apps/accuracy/names.cpp
-                       apps/accuracy/markdown.cpp apps/accuracy/plot.cpp apps/target_command.cpp apps/pooled_onset.cpp apps/figure_command.cpp apps/summary_command.cpp apps/analyze_command.cpp apps/report_command.cpp apps/regress_command.cpp apps/pool_command.cpp apps/hard_command.cpp
-                       apps/figures/figure_context.cpp apps/figures/builders.cpp apps/figures/fig1.cpp
-                       apps/figures/fig2.cpp apps/figures/fig3.cpp apps/figures/fig4.cpp apps/figures/fig5.cpp)
-target_link_libraries(shear3d PRIVATE shear3d_accuracy_judgement shear3d_spec shear3d_hard shear3d_io shear3d_mpi shear3d_analysis shear3d_plot shear3d_render shear3d_revision CLI11::CLI11 fmt::fmt
-                                      nlohmann_json::nlohmann_json)
-target_compile_options(shear3d PRIVATE -Wall -Wextra)
-target_compile_definitions(shear3d PRIVATE SHEAR3D_SIMD_NAME="${SHEAR3D_SIMD_RESOLVED}")

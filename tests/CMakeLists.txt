@@ -66,7 +66,7 @@ set_tests_properties(batch_runner PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME accuracy_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_accuracy.sh $<TARGET_FILE:shear3d>
                                      ${PROJECT_SOURCE_DIR}/experiments)
 set_tests_properties(accuracy_study PROPERTIES LABELS cli TIMEOUT 600)
-shear3d_add_test(test_study unit SOURCES unit/test_study.cpp LIBS shear3d_spec)
+shear3d_add_test(test_study unit SOURCES unit/test_study.cpp LIBS shear3d_spec shear3d_figures)
 shear3d_add_test(test_accuracy_spec unit SOURCES unit/test_accuracy_spec.cpp LIBS shear3d_spec)
 shear3d_add_test(test_accuracy_judgement unit SOURCES unit/test_accuracy_judgement.cpp LIBS shear3d_accuracy_judgement)
 add_test(NAME docs_every_key COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.sh $<TARGET_FILE:shear3d>
@@ -113,7 +113,7 @@ function(shear3d_add_fuzz_test name)
 endfunction()
 shear3d_add_fuzz_test(test_fuzz_specs SOURCES fuzz/test_fuzz_cell_spec.cpp fuzz/test_fuzz_overrides.cpp
                       fuzz/test_fuzz_figure_spec.cpp fuzz/test_fuzz_accuracy_spec.cpp
-                      LIBS shear3d_spec nlohmann_json::nlohmann_json)
+                      LIBS shear3d_spec shear3d_figures nlohmann_json::nlohmann_json)
 shear3d_add_fuzz_test(test_fuzz_lammps SOURCES fuzz/test_fuzz_lammps.cpp LIBS shear3d_io)
 shear3d_add_fuzz_test(test_fuzz_checkpoint SOURCES fuzz/test_fuzz_checkpoint.cpp LIBS shear3d_io hdf5::hdf5)
 # The same through the built binary: exit code 2, the file named, no output left behind.

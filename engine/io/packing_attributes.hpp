@@ -5,7 +5,7 @@
 #include <string>
 
 #include "io/h5_file.hpp"
-#include "scene/packing.hpp"
+#include "scene/packing_stats.hpp"
 
 namespace dem::io {
 

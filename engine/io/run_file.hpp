@@ -76,6 +76,7 @@
 #include <string>
 #include <vector>
 
+#include "io/run_file_data.hpp"
 #include "scene/cell_run.hpp"
 
 namespace dem::io {
@@ -91,45 +92,5 @@ struct RunMetadata {
 // Throws std::runtime_error if the result's arrays are inconsistent with its bins (nothing is written
 // then) or on any I/O failure (nothing is left at `path`; an older file there is kept).
 void write_run_file(const std::filesystem::path& path, const scene::CellRunResult& result, const RunMetadata& meta);
-
-struct RunProfile {
-  std::vector<double> centers;  // r (surface) or h (axial) bin centres, d
-  std::vector<double> omega, omega_err, count;
-  std::vector<double> omega_err_fixed;  // the fixed-block error, for comparison
-  std::vector<double> tau_int, plateau; // tau; 1/0
-};
-
-// What figure code needs back from a run file.
-struct RunFileData {
-  std::int64_t format_version = 0;
-  std::string code_revision;
-  std::uint64_t seed = 0;
-  std::string config_json;  // /parameters/config
-  std::string spec_text;    // /parameters/spec
-  std::vector<double> r_edges, h_edges;
-  std::size_t n_r = 0, n_h = 0;
-  std::vector<double> omega, omega_err, count, packing_fraction;  // [h][r] flattened, row = height bin
-  std::vector<double> omega_err_fixed, omega_tau_int, omega_plateau;  // [h][r]
-  RunProfile surface, axial;
-  double surface_depth = 0.0, axis_radius = 0.0;
-  scene::PackingStats packing;
-  measure::HeightProfileResult heights;  // /profiles/height
-  double drive_torque = 0.0, drive_torque_err = 0.0, drive_torque_err_fixed = 0.0, drive_torque_tau_int = 0.0;
-  double drive_torque_plateau = 0.0;
-  long samples = 0, blocks = 0;
-  double sample_interval = 0.0;  // tau
-  std::string run_id, initial;
-  double wall_s = 0.0;
-  double cpu_s = 0.0;               // NaN in files written before it was recorded
-  double particle_steps_per_s = 0.0;  // driven stages
-  std::int64_t resumed_from_step = -1;
-  std::int64_t processes = 1;     // absent before it was recorded: 1
-  double settle_wall_s = NAN, settle_cpu_s = NAN;  // /settle: the pack's (or settling's) cost, if recorded
-  scene::TargetOutcome target;  // /target, if the run averaged to a target (observable empty otherwise)
-};
-
-// Throws std::runtime_error if the file is not a shear3d run file of this version (a format 1 file: "written
-// by an older shear3d, re-run it").
-RunFileData read_run_file(const std::filesystem::path& path);
 
 }  // namespace dem::io

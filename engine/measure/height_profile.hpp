@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "measure/height_profile_result.hpp"
 #include "particles/particle_store.hpp"
 
 namespace dem::measure {
@@ -25,12 +26,6 @@ struct HeightProfileGrid {
   double density_wall_gap = 1.0;  // n(h) counts centres with r < r_max - this, d
 };
 
-struct HeightProfileResult {
-  std::vector<double> phi_edges, phi;          // [n + 1] edges (d), [n] packing fraction
-  std::vector<double> density_edges, density;  // [m + 1] edges (d), [m] centres per d^3
-  double bulk_fraction = 0.0;                  // phi's mean over the middle half of the pack
-  double free_surface_height = 0.0;            // H_m, d (NaN without grains)
-};
 
 class HeightProfile {
  public:

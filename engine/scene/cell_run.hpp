@@ -10,6 +10,7 @@
 #include "measure/omega_field.hpp"
 #include "scene/cell_config.hpp"
 #include "scene/packing.hpp"
+#include "scene/target_outcome.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem::scene {
@@ -22,14 +23,6 @@ struct StageTiming {
 };
 
 // How averaging to a target ended (CellConfig::target_observable; empty observable: not asked).
-struct TargetOutcome {
-  std::string observable;
-  double target = 0.0;
-  double reached = std::numeric_limits<double>::quiet_NaN();  // the within-run error at the end
-  bool met = false;
-  double averaged_time = 0.0;  // tau averaged in all
-  double extra_wall_s = 0.0;   // wall time past protocol.average_time (this process, this invocation)
-};
 
 struct CellRunResult {
   CellConfig config;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "particles/particle_store.hpp"
+#include "scene/packing_stats.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem::scene {
@@ -31,12 +32,6 @@ SettleReport settle(Simulation& sim, const SettleParams& params, Observer* progr
 // Keeps the frozen grains and the mobile grains whose centre lies at z <= height.
 ParticleStore trim_to_height(const ParticleStore& p, double height);
 
-struct PackingStats {
-  std::size_t mobile = 0, frozen = 0;
-  double bulk_fraction = 0.0;    // packing fraction of the slab 0.2 H_top .. 0.8 H_top (centre-counted)
-  double surface_height = 0.0;   // V_grains / (bulk_fraction pi R_out^2): the height of an even pack
-  double top_centre = 0.0;       // highest mobile grain centre
-};
 
 // Heights are measured from z = z_bottom (the top of the bottom layer).
 PackingStats packing_stats(const ParticleStore& p, double container_radius, double z_bottom);

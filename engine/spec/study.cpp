@@ -51,7 +51,7 @@ Study plan_study(const StudyInputs& in) {
     }
   for (const auto& path : in.figure_specs) {
     StudyFigure f;
-    f.spec = load_figure_spec(path, s.base.config.split_radius);
+    f.spec = load_figure_spec(path, s.base.config.split_radius, in.figure_settings);
     f.pick = pick_runs(f.spec, sweep);
     if (f.pick.runs.empty())
       throw SpecError(path + ":1:1: no H of the sweep passes this figure's [runs] filter");

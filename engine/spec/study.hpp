@@ -18,6 +18,7 @@ struct StudyInputs {
   std::vector<std::string> layers;        // merged over it in order: experiments/sweep.toml, a preset
   std::vector<std::string> overrides;     // --set key=value, last
   std::vector<std::string> figure_specs;  // experiments/fig1.toml ...
+  FigureSettingTable figure_settings;     // what each figure's drawing code reads (figures/pipeline/registry.hpp)
 };
 
 struct StudyRun {

@@ -4,6 +4,8 @@
 // (the figure tools read them back), and a pick from the sweep's heights.
 #include <gtest/gtest.h>
 
+#include "pipeline/registry.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -23,7 +25,9 @@ const std::vector<std::string> kFigureLines = {
     "[figure]", "[runs]", "[analysis]", "[plot]", "[figures]", "[[runs]]", "title = \"t\"", "title = 1",
     "fill_heights = \"sweep\"", "fill_heights = \"all\"", "fill_heights = []", "fill_heights = [\"0.4R_s\"]",
     "min_height = \"0.5R_s\"", "max_height = 0.1", "min_height = -1", "log_y = true", "bands = [nan, inf]",
-    "x = 1979-05-27T07:32:00Z", "y = { a = [1, { b = 2 }] }", "z = 1e308"};
+    "x = 1979-05-27T07:32:00Z", "y = { a = [1, { b = 2 }] }", "z = 1e308", "[paper]", "colours = [\"white\"]",
+    "colours = [\"#12345g\", \"a\", \"b\", \"c\", \"d\", \"e\"]", "H_star_line = 2.5", "x = \"H\"", "h_over_H = [[0.5, 2]]",
+    "h_over_H = [[]]", "sigma = -1", "contours = 1", "min_grains = \"1\"", "collapse_x_max = 1e400"};
 
 TEST(FuzzFigureSpec, MutatedFigureSpecsAreRefusedLocatedOrValid) {
   const fs::path exp = experiments_dir();
@@ -33,8 +37,9 @@ TEST(FuzzFigureSpec, MutatedFigureSpecsAreRefusedLocatedOrValid) {
   for (int k = 1; k <= 5; ++k) {
     const fs::path p = exp / ("fig" + std::to_string(k) + ".toml");
     seeds.push_back({p.string(), slurp(p)});
-    ASSERT_NO_THROW(spec::parse_figure_spec(seeds.back().second, seeds.back().first, rs));
+    ASSERT_NO_THROW(spec::parse_figure_spec(seeds.back().second, seeds.back().first, rs, app::figures::figure_setting_table()));
   }
+  const spec::FigureSettingTable settings = app::figures::figure_setting_table();
   Mutator m(kSeed + 3, kFigureLines);
   Tally tally("figure spec (experiments/fig1-5.toml)");
   const int n = case_count(4000);
@@ -43,10 +48,13 @@ TEST(FuzzFigureSpec, MutatedFigureSpecsAreRefusedLocatedOrValid) {
     const std::string text = m.text(seed);
     const std::string mutation = "case " + std::to_string(i) + ", " + name + ": " + m.describe();
     try {
-      const spec::FigureSpec f = spec::parse_figure_spec(text, name, rs);
+      const spec::FigureSpec f = spec::parse_figure_spec(text, name, rs, settings);
       bool ok = true;
       for (const double h : f.heights) ok = ok && std::isfinite(h) && h > 0.0;
       ok = ok && f.min_height >= 0.0 && f.min_height <= f.max_height && !std::isnan(f.max_height);
+      // the settings reach the figure as valid JSON objects
+      for (const std::string* j : {&f.analysis_json, &f.plot_json, &f.paper_json})
+        ok = ok && nlohmann::json::accept(*j) && nlohmann::json::parse(*j).is_object();
       if (!ok) {
         tally.bug("accepted heights that are not finite and > 0, or min_height > max_height", mutation, text);
         continue;

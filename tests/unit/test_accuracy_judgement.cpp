@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "apps/accuracy/judgement.hpp"
+#include "cli/accuracy/judgement.hpp"
 
 namespace dem::app::accuracy {
 namespace {

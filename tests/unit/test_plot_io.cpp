@@ -6,9 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "io/gnuplot.hpp"
-#include "io/pdf_info.hpp"
-#include "io/png_text.hpp"
+#include "plot/gnuplot.hpp"
+#include "plot/pdf_info.hpp"
+#include "plot/png_text.hpp"
 #include "io/text_file.hpp"
 #include "plot/table.hpp"
 

@@ -2,6 +2,8 @@
 // never touch a run's identity, and that the layers (sweep, preset, --set) merge as documented.
 #include <gtest/gtest.h>
 
+#include "pipeline/registry.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -15,8 +17,31 @@
 namespace dem {
 namespace {
 
-using spec::parse_figure_spec;
+using spec::FigureSetting;
+using spec::SettingKind;
 using spec::SpecError;
+
+// A made-up figure's settings, one of each kind (the real ones are the figures' own: figures/figN/).
+spec::FigureSettingTable test_settings() {
+  std::vector<FigureSetting> s;
+  s.push_back({"plot", "log_y", SettingKind::flag, "true", "false", "log axis"});
+  s.push_back({"plot", "line", SettingKind::number, "0.6", "0.7", "R_s"});
+  s.back().min = 0.0, s.back().max = 2.0;
+  s.push_back({"plot", "colours", SettingKind::texts, "[\"white\", \"blue\"]", "[\"blue\", \"white\"]", "two colours"});
+  s.back().length = 2, s.back().choices = {"white", "blue", "#rrggbb"};
+  s.push_back({"plot", "x", SettingKind::text, "\"H\"", "\"H_m\"", "axis"});
+  s.back().choices = {"H", "H_m"};
+  s.push_back({"analysis", "bands", SettingKind::numbers, "[0, 0.5, 1]", "[0, 0.2, 1]", "edges"});
+  s.back().length = 3, s.back().ascending = true, s.back().min = 0.0, s.back().max = 1.0;
+  s.push_back({"analysis", "h_over_H", SettingKind::number_lists, "[[0.5]]", "[[0.2, 0.4]]", "per panel"});
+  s.back().min = 0.0, s.back().max = 1.0;
+  s.push_back({"paper", "sigma", SettingKind::number, "0.18", "0.2", "R_s"});
+  return {{"fig2", s}, {"fig9", s}};
+}
+
+spec::FigureSpec parse_figure_spec(const std::string& text, const std::string& name, double rs) {
+  return spec::parse_figure_spec(text, name, rs, test_settings());
+}
 
 std::string error_of(const std::string& text) {
   try {
@@ -33,13 +58,13 @@ bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p,
 const std::string kTitle = "[figure]\ntitle = \"t\"\n";
 
 TEST(FigureSpec, ReadsTheRunSelectionAndCarriesAnalysisAndPlotAsJson) {
-  const auto f = parse_figure_spec(kTitle + "[runs]\nfill_heights = [\"0.4R_s\", 8.8]\n[analysis]\nbands = [0.0, 0.5]\n"
+  const auto f = parse_figure_spec(kTitle + "[runs]\nfill_heights = [\"0.4R_s\", 8.8]\n[analysis]\nbands = [0.0, 0.5, 1]\n"
                                    "[plot]\nlog_y = true\n", "experiments/fig2.toml", 10.0);
   EXPECT_EQ(f.name, "fig2");
   EXPECT_FALSE(f.whole_sweep);
   EXPECT_EQ(f.heights, (std::vector<double>{4.0, 8.8}));
-  EXPECT_NE(f.analysis_json.find("\"bands\""), std::string::npos) << f.analysis_json;
-  EXPECT_NE(f.plot_json.find("\"log_y\" : true"), std::string::npos) << f.plot_json;
+  EXPECT_EQ(f.analysis_json, "{\"bands\": [0, 0.5, 1], \"h_over_H\": [[0.5]]}");
+  EXPECT_EQ(f.plot_json, "{\"log_y\": true, \"line\": 0.6, \"colours\": [\"white\", \"blue\"], \"x\": \"H\"}");
   const auto s = parse_figure_spec(kTitle + "[runs]\nfill_heights = \"sweep\"\nmin_height = \"0.5R_s\"\n", "fig5.toml", 10.0);
   EXPECT_TRUE(s.whole_sweep);
   EXPECT_EQ(s.min_height, 5.0);
@@ -60,6 +85,37 @@ TEST(FigureSpec, EveryErrorIsLocated) {
   EXPECT_TRUE(starts_with(error_of(kTitle + "[runs\n"), "experiments/fig9.toml:3:"));
   EXPECT_TRUE(starts_with(error_of("[figure]\ntitle = \"t\"\ncolour = 1\n[runs]\nfill_heights = \"sweep\"\n"),
                           "experiments/fig9.toml:3:1: unknown key 'colour' in [figure]"));
+}
+
+// Every setting is checked against its declaration, with the value's location; a figure with no drawing
+// code reads no settings, so it may have none.
+TEST(FigureSpec, SettingsAreCheckedLocatedAndResolvedWithDefaults) {
+  const std::string runs = "[runs]\nfill_heights = \"sweep\"\n";
+  const auto with = [&](const std::string& body) { return kTitle + runs + body; };
+  EXPECT_TRUE(starts_with(error_of(with("[plot]\nlog_x = true\n")), "experiments/fig9.toml:6:1: unknown key 'log_x' in [plot] (did you mean 'log_y'?)"));
+  EXPECT_TRUE(starts_with(error_of(with("[plot]\nlog_y = 1\n")), "experiments/fig9.toml:6:9: plot.log_y: expected true or false"));
+  EXPECT_TRUE(starts_with(error_of(with("[plot]\nline = 3\n")), "experiments/fig9.toml:6:8: plot.line: 3 is outside [0, 2]"));
+  EXPECT_TRUE(starts_with(error_of(with("[plot]\nline = \"0.6\"\n")), "experiments/fig9.toml:6:8: plot.line: expected a finite number"));
+  EXPECT_TRUE(starts_with(error_of(with("[plot]\ncolours = [\"white\"]\n")), "experiments/fig9.toml:6:11: plot.colours: expected 2 values, got 1"));
+  EXPECT_EQ(error_of(with("[plot]\ncolours = [\"white\", \"bleu\"]\n")),
+            "experiments/fig9.toml:6:21: plot.colours: \"bleu\" is not one of \"white\", \"blue\", \"#rrggbb\" (did you mean 'blue'?)");
+  EXPECT_TRUE(starts_with(error_of(with("[plot]\nx = \"h\"\n")), "experiments/fig9.toml:6:5: plot.x: \"h\" is not one of"));
+  EXPECT_TRUE(starts_with(error_of(with("[analysis]\nbands = [0, 1, 0.5]\n")), "experiments/fig9.toml:6:16: analysis.bands: the values must be strictly ascending"));
+  EXPECT_TRUE(starts_with(error_of(with("[analysis]\nh_over_H = [0.5]\n")), "experiments/fig9.toml:6:13: analysis.h_over_H: expected a list of numbers in each place"));
+  EXPECT_TRUE(starts_with(error_of(with("[analysis]\nh_over_H = [[0.5, 1.5]]\n")), "experiments/fig9.toml:6:19: analysis.h_over_H: 1.5 is outside [0, 1]"));
+  EXPECT_TRUE(starts_with(error_of(with("[paper]\nsigma = inf\n")), "experiments/fig9.toml:6:9: paper.sigma: expected a finite number"));
+  // a hex colour where the choices admit one; defaults fill what the spec leaves out
+  const auto f = parse_figure_spec(with("[plot]\ncolours = [\"#00ff7F\", \"blue\"]\nline = 1\n[paper]\nsigma = 0.2\n"), "fig9.toml", 10.0);
+  EXPECT_EQ(f.plot_json, "{\"log_y\": true, \"line\": 1, \"colours\": [\"#00ff7F\", \"blue\"], \"x\": \"H\"}");
+  EXPECT_EQ(f.paper_json, "{\"sigma\": 0.2}");
+  // a figure without drawing code (not in the table)
+  EXPECT_EQ(spec::parse_figure_spec(with(""), "fig7.toml", 10.0, test_settings()).plot_json, "{}");
+  try {
+    spec::parse_figure_spec(with("[plot]\nlog_y = true\n"), "fig7.toml", 10.0, test_settings());
+    ADD_FAILURE() << "fig7 has no drawing code: its [plot] key must be refused";
+  } catch (const SpecError& e) {
+    EXPECT_TRUE(starts_with(e.what(), "fig7.toml:6:1: unknown key 'log_y' in [plot] (fig7 reads no [plot] settings)")) << e.what();
+  }
 }
 
 TEST(FigureSpec, PicksTheNearestHeightOfTheSweepForEachRequestedOne) {
@@ -91,7 +147,7 @@ class StudyTest : public ::testing::Test {
     write("cell.toml", "[geometry]\nsplit_radius = 10.0\nfill_height = \"0.4R_s\"\n[protocol]\naverage_time = 50.0\n");
     write("sweep.toml", "[sweep]\nfill_heights = [\"0.2R_s\", \"0.4R_s\", \"0.9R_s\"]\n[initial]\nsource = \"pack\"\n");
     write("small.toml", "[geometry]\nsplit_radius = 5.0\n[sweep]\nfill_heights = [\"0.4R_s\", \"1.0R_s\"]\n");
-    write("fig1.toml", kTitle + "[runs]\nfill_heights = \"sweep\"\n[plot]\nx = \"H\"\n");
+    write("fig1.toml", kTitle + "[runs]\nfill_heights = \"sweep\"\n[plot]\nx = \"H_m/R_s\"\n");
     write("fig2.toml", kTitle + "[runs]\nfill_heights = [\"0.4R_s\", \"0.88R_s\"]\n");
   }
   void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }
@@ -100,6 +156,7 @@ class StudyTest : public ::testing::Test {
     in.cell_spec = (dir / "cell.toml").string();
     for (const auto& l : layers) in.layers.push_back((dir / l).string());
     in.figure_specs = {(dir / "fig1.toml").string(), (dir / "fig2.toml").string()};
+    in.figure_settings = app::figures::figure_setting_table();
     return in;
   }
 };
@@ -124,7 +181,7 @@ TEST_F(StudyTest, OneRunPerSweepHeightSharedByTheFiguresAndOnePack) {
 
 TEST_F(StudyTest, PlotAndAnalysisChangesKeepTheRunsPhysicsChangesRenameThem) {
   const auto before = spec::plan_study(inputs());
-  write("fig1.toml", kTitle + "[runs]\nfill_heights = \"sweep\"\n[plot]\nx = \"H/R_s\"\n[analysis]\nfit = \"erf\"\n");
+  write("fig1.toml", kTitle + "[runs]\nfill_heights = \"sweep\"\n[plot]\nx = \"H/R_s\"\ninset_H = 0.8\n");
   const auto restyled = spec::plan_study(inputs());
   for (std::size_t i = 0; i < before.runs.size(); ++i) EXPECT_EQ(restyled.runs[i].run_id, before.runs[i].run_id);
   auto in = inputs();

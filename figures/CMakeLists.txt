@@ -1,0 +1,44 @@
+# The figure pipeline: analysis (fits, theory), rendering (OSMesa), plotting (gnuplot), one unit per
+# figure, the claims report and the regression. It reads runs through engine/io's run-file reader
+# (shear3d_files) and never links the simulator (tests/cli/test_layers.sh checks the includes).
+
+# Analysis: the fits and reductions of the figures. Numerics only (Eigen); no files, no specs.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_library(shear3d_analysis STATIC analysis/least_squares.cpp analysis/profile_fits.cpp analysis/shear_band_theory.cpp
+                                     analysis/ensemble.cpp analysis/onset_fit.cpp analysis/line_fit.cpp analysis/pareto.cpp)
+target_include_directories(shear3d_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shear3d_analysis PRIVATE Eigen3::Eigen)
+target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)
+
+# Off-screen rendering (OSMesa): the only code that includes GL headers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_library(shear3d_render STATIC render/offscreen_canvas.cpp render/band_map.cpp render/slice_view.cpp
+                           render/cell_schematic.cpp)
+target_include_directories(shear3d_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shear3d_render PRIVATE PkgConfig::OSMESA)
+target_compile_options(shear3d_render PRIVATE -Wall -Wextra)
+
+# Plotting: tables (CSV), running gnuplot (the only code that starts it), PNG text chunks and PDF
+# document information.
+find_package(PNG REQUIRED)
+file(GLOB_RECURSE SHEAR3D_GNUPLOT_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.gp)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.cpp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/plot/embed_scripts.cmake
+  DEPENDS ${SHEAR3D_GNUPLOT_SCRIPTS} ${CMAKE_CURRENT_SOURCE_DIR}/plot/embed_scripts.cmake)
+add_library(shear3d_plot STATIC plot/table.cpp plot/gnuplot.cpp plot/png_text.cpp plot/pdf_info.cpp
+                                ${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.cpp)
+target_include_directories(shear3d_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shear3d_plot PUBLIC shear3d_files PRIVATE PNG::PNG)
+target_compile_options(shear3d_plot PRIVATE -Wall -Wextra -Wpedantic)
+
+# The figures (one folder each), what they share (pipeline/), the claims report and the regression.
+add_library(shear3d_figures STATIC
+  pipeline/figure_context.cpp pipeline/registry.cpp pipeline/pooled_onset.cpp
+  fig1/fig1.cpp fig2/fig2.cpp fig3/fig3.cpp fig4/fig4.cpp fig5/fig5.cpp
+  report/claims_report.cpp regression/regression.cpp)
+target_include_directories(shear3d_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shear3d_figures PUBLIC shear3d_analysis shear3d_render shear3d_plot shear3d_files shear3d_revision
+                                              nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_compile_options(shear3d_figures PRIVATE -Wall -Wextra)

@@ -1,0 +1,62 @@
+# Fig. 1: (a) omega_0/Omega and (b) R_c/R_s against H (figures/fig1/fig1.cpp sets the variables:
+# csv, theory_csv, xcol, xerr, x_label, H_star_line, theory, axis_title, schematic, schematic_title).
+set multiplot
+set xrange [0:1.2]
+set autoscale y
+set offsets 0, 0, graph 0.06, graph 0.06
+set arrow 1 from H_star_line, graph 0 to H_star_line, graph 1 nohead dt 4 lw 1.5 lc rgb 'black'
+set label 2 sprintf('H = %g R_s', H_star_line) at H_star_line, graph 1.03 center font ',13'
+
+# (a): the top row, left; the schematic to its right
+set origin 0.0, 0.50
+set size 0.74, 0.46
+set lmargin 10
+set rmargin 2
+set ylabel 'ω_0 / Ω'
+set format x ''
+unset xlabel
+set key bottom left
+set label 1 '(a)' at graph 0.02, graph 0.92 font ',20'
+omega0 = pooled(csv, 6, series_point[1], 1.4, series_colour[1], axis_title)
+amplitude = pooled(csv, 10, 6, 1.4, series_colour[2], 'erf amplitude A')
+plot @omega0, @amplitude
+
+# (b): the bottom row, full width
+set origin 0.0, 0.02
+set size 1.0, 0.48
+set rmargin 3
+set format x '%g'
+set xlabel x_label
+set ylabel 'R_c / R_s'
+set key bottom left
+set label 1 '(b)' at graph 0.02, graph 0.92 font ',20'
+unset label 2
+max_shear = pooled(csv, 18, series_point[1], 1.6, series_colour[1], 'max. shear rate (R_c of the paper)')
+centre = pooled(csv, 14, 6, 1.2, series_colour[2], 'erf centre')
+if (theory) {
+  plot @max_shear, @centre, \
+       theory_csv using 1:2 with lines dt 3 lw 2 lc rgb 'black' title 'Fenistein et al. 1 - (H/R_s)^{2.5}', \
+       '' using 1:3 with lines dt 2 lw 2 lc rgb '#555555' title 'Unger et al. (min. dissipation)'
+} else {
+  plot @max_shear, @centre
+}
+
+# The schematic: top right, beside (a), where there is no data
+if (strlen(schematic) > 0) {
+  set origin 0.74, 0.58
+  set size 0.25, 0.30
+  unset arrow
+  unset label
+  unset xlabel
+  unset ylabel
+  unset key
+  unset tics
+  unset border
+  unset grid
+  set offsets 0, 0, 0, 0
+  set xrange [0:600]
+  set yrange [0:300]
+  set title schematic_title font ',12'
+  plot schematic binary filetype=png with rgbalpha notitle
+}
+unset multiplot

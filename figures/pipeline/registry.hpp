@@ -1,0 +1,34 @@
+// The figures that have drawing code: for each, its builder (tables, plots and pictures), the settings it
+// reads from its spec (checked by the spec library when the batch is planned) and the files it writes,
+// so that each output is a make target of its own.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "pipeline/figure_context.hpp"
+#include "spec/figure_spec.hpp"
+
+namespace dem::app::figures {
+
+struct FigureUnit {
+  std::string name;                                  // fig1 ...
+  void (*build)(const FigureContext&);
+  std::vector<spec::FigureSetting> settings;         // [analysis], [plot] and [paper] keys it reads
+  std::vector<std::string> (*outputs)(const nlohmann::json& figure_plan);  // file names under RESULTS
+};
+
+const std::vector<FigureUnit>& figure_units();
+const FigureUnit* figure_unit(const std::string& name);  // nullptr: the figure is only gathered
+spec::FigureSettingTable figure_setting_table();
+
+// Each figure's unit (figures/figN/figN.cpp).
+FigureUnit fig1_unit();
+FigureUnit fig2_unit();
+FigureUnit fig3_unit();
+FigureUnit fig4_unit();
+FigureUnit fig5_unit();
+
+}  // namespace dem::app::figures
