@@ -12,12 +12,13 @@
 //   shear3d export-lammps STATE.h5 --out FILE.data      a packing for LAMMPS (read_data, atom_style sphere)
 //   shear3d bench SPEC [--steps N] [--set ...]          throughput of the driven cell; last line JSON
 //   shear3d check SPEC [--set ...]                      validate and print the resolved scene
-//   shear3d keys                                        every spec key with unit and default
+//   shear3d keys [--figures]                            every spec key (or figure setting) with unit and default
 // Exit codes: 0 ok, 1 failure, 2 bad input (spec, options), 3 the run became unstable.
 // Under mpirun (or srun), run, pack and bench share the simulation among the processes (MPI domain
 // decomposition); the first process writes and prints. Any failure ends every process with its code.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +26,7 @@
 #include <filesystem>
 
 #include "cli/batch.hpp"
+#include "pipeline/registry.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "mpi/mpi_session.hpp"
@@ -171,6 +173,10 @@ int main(int argc, char** argv) {
   auto* check_cmd = spec_command(cli, "check", "validate a spec and print the resolved scene", check);
 
   auto* keys_cmd = cli.add_subcommand("keys", "list every spec key with its unit and default");
+  bool figure_keys = false;
+  keys_cmd->add_flag("--figures", figure_keys, "list every figure spec setting ([analysis], [plot], [paper]) with its default instead");
+  bool keys_json = false;
+  keys_cmd->add_flag("--json", keys_json, "with --figures: as JSON (figure, section, key, default, alternative, doc), for tools and tests");
 
   app::HardArgs hard;
   auto* hard_cmd = cli.add_subcommand("hard", "run hard cases (experiments/hard/*.toml) and judge their invariants");
@@ -238,7 +244,16 @@ int main(int argc, char** argv) {
     }
     if (*hard_cmd) return app::hard_command(hard);
     if (*keys_cmd) {
-      fmt::print("{}", spec::describe_keys());
+      if (figure_keys && keys_json) {
+        nlohmann::json out = nlohmann::json::array();
+        for (const auto& [figure, settings] : app::figures::figure_setting_table())
+          for (const auto& k : settings)
+            out.push_back({{"figure", figure}, {"section", k.section}, {"key", k.key}, {"default", nlohmann::json::parse(k.default_json)},
+                           {"alternative", nlohmann::json::parse(k.alternative_json)}, {"doc", k.doc}});
+        fmt::print("{}\n", out.dump(1));
+      } else {
+        fmt::print("{}", figure_keys ? spec::describe_figure_settings(app::figures::figure_setting_table()) : spec::describe_keys());
+      }
       return 0;
     }
   } catch (const InputError& e) {

@@ -72,6 +72,9 @@ shear3d_add_test(test_accuracy_judgement unit SOURCES unit/test_accuracy_judgeme
 add_test(NAME docs_every_key COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.sh $<TARGET_FILE:shear3d>
                                      ${PROJECT_SOURCE_DIR}/experiments/README.md)
 set_tests_properties(docs_every_key PROPERTIES LABELS cli)
+# The folders' dependencies: engine/ knows nothing of figures/ or cli/; figures/ never reaches the simulator.
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS unit)
 add_test(NAME smoke_preset COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_smoke_preset.sh $<TARGET_FILE:shear3d>
                                    ${PROJECT_SOURCE_DIR}/experiments)
 set_tests_properties(smoke_preset PROPERTIES LABELS pipeline TIMEOUT 600)

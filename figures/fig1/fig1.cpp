@@ -68,7 +68,7 @@ void build_fig1(const FigureContext& ctx) {
     v.string("schematic", "");
   }
   char inset_title[96];
-  std::snprintf(inset_title, sizeof inset_title, "the cell, H = %g R_s: the minimum-dissipation band", inset_h);
+  std::snprintf(inset_title, sizeof inset_title, "the cell at H = %g R_s\\nand its min.-dissipation band", inset_h);
   v.string("schematic_title", inset_title);
   render(ctx, v, "Fig. 1: surface flow versus filling height");
 }

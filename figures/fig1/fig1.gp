@@ -7,11 +7,13 @@ set offsets 0, 0, graph 0.06, graph 0.06
 set arrow 1 from H_star_line, graph 0 to H_star_line, graph 1 nohead dt 4 lw 1.5 lc rgb 'black'
 set label 2 sprintf('H = %g R_s', H_star_line) at H_star_line, graph 1.03 center font ',13'
 
-# (a): the top row, left; the schematic to its right
-set origin 0.0, 0.50
-set size 0.74, 0.46
+# Both panels share the x scale (same origin, width and margins); the right column holds the schematic
+# (top) and the key of (b) (bottom), where they hide no data.
 set lmargin 10
 set rmargin 2
+# (a): the top row
+set origin 0.0, 0.50
+set size 0.74, 0.46
 set ylabel 'ω_0 / Ω'
 set format x ''
 unset xlabel
@@ -21,14 +23,13 @@ omega0 = pooled(csv, 6, series_point[1], 1.4, series_colour[1], axis_title)
 amplitude = pooled(csv, 10, 6, 1.4, series_colour[2], 'erf amplitude A')
 plot @omega0, @amplitude
 
-# (b): the bottom row, full width
+# (b): the bottom row; its key in the right column
 set origin 0.0, 0.02
-set size 1.0, 0.48
-set rmargin 3
+set size 0.74, 0.48
 set format x '%g'
 set xlabel x_label
 set ylabel 'R_c / R_s'
-set key bottom left
+set key at screen 0.745, screen 0.40 left top Left reverse font ',14' spacing 1.2
 set label 1 '(b)' at graph 0.02, graph 0.92 font ',20'
 unset label 2
 max_shear = pooled(csv, 18, series_point[1], 1.6, series_colour[1], 'max. shear rate (R_c of the paper)')
@@ -43,7 +44,7 @@ if (theory) {
 
 # The schematic: top right, beside (a), where there is no data
 if (strlen(schematic) > 0) {
-  set origin 0.74, 0.58
+  set origin 0.745, 0.60
   set size 0.25, 0.30
   unset arrow
   unset label
@@ -56,7 +57,7 @@ if (strlen(schematic) > 0) {
   set offsets 0, 0, 0, 0
   set xrange [0:600]
   set yrange [0:300]
-  set title schematic_title font ',12'
+  set title schematic_title font ',13'
   plot schematic binary filetype=png with rgbalpha notitle
 }
 unset multiplot
