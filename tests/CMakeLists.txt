@@ -85,6 +85,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 shear3d_add_test(test_hard_spec unit SOURCES unit/test_hard_spec.cpp LIBS shear3d_spec shear3d_hard)
 
 shear3d_add_test(test_analysis unit SOURCES unit/test_analysis.cpp LIBS shear3d_analysis)
+shear3d_add_test(test_least_squares unit SOURCES unit/test_least_squares.cpp LIBS shear3d_analysis)
 shear3d_add_test(test_plot_io io SOURCES unit/test_plot_io.cpp LIBS shear3d_io shear3d_plot)
 
 # The domain decomposition under mpirun with 1 to 4 processes (oversubscribed on a 2-core machine). The
