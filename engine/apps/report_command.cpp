@@ -45,11 +45,13 @@ struct View {
   Value h_star;
 };
 
-// Weighted straight line y = p0 + p1 x: slope and its error.
+// Weighted straight line y = p0 + p1 x: slope and its error; none (NaN) if the fit did not converge,
+// e.g. heights too few or too alike to determine a slope (rank deficient).
 Value slope(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e) {
   if (x.size() < 3) return {};
   const auto f = analysis::fit_least_squares([](double v, const std::vector<double>& p) { return p[0] + p[1] * v; }, x, y, e,
                                              {y.front(), 0.0});
+  if (!f.converged) return {};
   return {f.params[1], f.errors[1]};
 }
 
