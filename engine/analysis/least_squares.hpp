@@ -2,9 +2,10 @@
 // MINPACK's lmder does it (More, "The Levenberg-Marquardt algorithm: implementation and theory", LNM 630
 // (1978)), through Eigen's port of it; Jacobians by central differences (the models are smooth and cheap).
 // A fit that fails says so: `converged` is true only if the minimiser stopped on one of MINPACK's
-// convergence tests, the best linearised step left would lower chi^2 by less than 1e-6 of itself, and
-// every parameter is determined by the data (the weighted Jacobian has full rank and is not
-// ill-conditioned). `reason` says which.
+// convergence tests, the point is a minimum (the best linearised step left would move the parameters by
+// less than 1e-3 of their errors, or else chi^2 rises every way it is probed: a kink), and every
+// parameter is determined by the data (the weighted Jacobian has full rank and is not ill-conditioned).
+// `reason` says which.
 #pragma once
 
 #include <functional>
@@ -22,9 +23,12 @@ struct FitResult {
   bool converged = false;
   // Why it stopped. Converged: "converged: step" (relative parameter change below xtol), "converged:
   // chi^2 reduction" (actual and predicted relative reductions below ftol), "converged: gradient"
-  // (scaled gradient below gtol). Not converged: "max iterations", "stuck: ..." (the step shrank while
-  // chi^2 could still fall, a flat model, non-finite values), "rank deficient: parameter k" (or
-  // "parameters i, k": only a combination of them is determined), "ill-conditioned: condition number ...".
+  // (scaled gradient below gtol), "converged: kink ..." (a minimum where chi^2 is not smooth, e.g. the
+  // onset fit's H* on a data point; its errors come from the central differences' average slopes).
+  // Not converged: "max iterations" (also when spent restarting from a collapsed trust region while
+  // chi^2 still fell), "stuck: ..." (zero gradient: the model is flat in every parameter; non-finite
+  // values), "rank deficient: parameter k" (or "parameters i, k": only a combination of them is
+  // determined), "ill-conditioned: condition number ..." (above 1e4 with unit-norm columns).
   std::string reason;
 };
 

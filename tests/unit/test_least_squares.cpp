@@ -1,7 +1,8 @@
 // The least-squares fitter says when a fit fails: a well-posed fit converges to the known parameters with
-// the textbook errors; a fit cut off far from its minimum, one started on a plateau, one stuck on a kink,
-// one whose parameters only enter as a product or a sum, and one with nearly dependent parameters are
-// all reported as not converged, each with its reason.
+// the textbook errors, and so does a minimum on a kink (the onset fit's H* on a data point); a fit cut
+// off far from its minimum, one started on a plateau, one whose parameters only enter as a product or a
+// sum, one with nearly dependent parameters and one with a non-finite start are all reported as not
+// converged, each with its reason.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,15 +119,32 @@ TEST(LeastSquares, AStartOnAPlateauIsStuckNotConverged) {
 
 // f = |p| x on data y = -x: chi^2 = (1 + |p|)^2 sum x^2 / e^2 has its minimum on the kink at p = 0,
 // where every Gauss-Newton step overshoots to the other side. The trust region shrinks onto the kink
-// until MINPACK's own step or reduction test is met, but the linearised model there still promises to
-// remove most of chi^2: stuck, not converged.
-TEST(LeastSquares, AStepThatShrinksOntoAKinkIsStuckNotConverged) {
+// and the linearised model there still promises to remove most of chi^2, but chi^2 itself rises every
+// way it is probed: a minimum, reported as one, on a kink.
+TEST(LeastSquares, AMinimumOnAKinkIsConvergedAndSaysSo) {
   const analysis::Model kink = [](double x, const P& p) { return std::fabs(p[0]) * x; };
   const Data d = sample([](double x) { return -x; }, 0.1, 2.0, 12, 0.0);
   const FitResult f = fit_least_squares(kink, d.x, d.y, d.e, {1.0});
-  EXPECT_FALSE(f.converged);
-  EXPECT_TRUE(starts_with(f.reason, "stuck: ")) << f.reason;
-  EXPECT_LT(std::fabs(f.params[0]), 1e-3) << "it did walk down to the kink";
+  EXPECT_TRUE(f.converged) << f.reason;
+  EXPECT_TRUE(starts_with(f.reason, "converged: kink")) << f.reason;
+  EXPECT_LT(std::fabs(f.params[0]), 1e-6);
+}
+
+// The onset model on offsets from H* = 0.6, lambda = 0.35 at H = 0.3 ... 1.1, the one at H = 0.6 raised
+// to 1.02 (above anything the model reaches): chi^2 rises linearly for H* < 0.6 (that point falls off
+// the plateau) and quadratically above, so the minimum sits on the kink at the data point, H* = 0.6.
+// This is the onset fit's own case (H* on a fill height); it converges there, as it did before.
+TEST(LeastSquares, TheOnsetFitWithHStarOnADataPointConvergesOnTheKink) {
+  const analysis::Model onset = [](double h, const P& p) { return std::min(1.0, std::exp(-(h - p[0]) / p[1])); };
+  Data d = sample([&](double h) { return onset(h, {0.6, 0.35}); }, 0.3, 1.1, 9, 0.0);
+  ASSERT_NEAR(d.x[3], 0.6, 1e-12);
+  d.y[3] = 1.02;
+  const FitResult f = fit_least_squares(onset, d.x, d.y, d.e, {0.5, 0.3});
+  EXPECT_TRUE(f.converged) << f.reason;
+  EXPECT_TRUE(starts_with(f.reason, "converged: kink")) << f.reason;
+  EXPECT_NEAR(f.params[0], 0.6, 1e-6);
+  EXPECT_NEAR(f.params[1], 0.35, 1e-6);
+  EXPECT_TRUE(std::isfinite(f.errors[0]) && f.errors[0] > 0.0);
 }
 
 // y = p0 p1 x: only the product is determined. Not converged, both parameters named, both errors NaN;
@@ -166,13 +184,13 @@ TEST(LeastSquares, ASumOfParametersIsRankDeficientAndTheRestKeepTheirErrors) {
 }
 
 // y = p0 x + p1 (x + eps x^2) on [0, 1]: the two columns differ by eps x^2, and the condition number of
-// the unit-column Jacobian is ~10/eps. eps = 1e-6 (condition ~1e7, above the 1e6 limit, below the
+// the unit-column Jacobian is ~10/eps. eps = 1e-5 (condition ~1e6, above the 1e4 limit, below the
 // rank limit of 1e8) is ill-conditioned; eps = 0.5 is the same fit, well-posed.
 TEST(LeastSquares, NearlyDependentParametersAreIllConditioned) {
   auto model = [](double eps) {
     return analysis::Model([eps](double x, const P& p) { return p[0] * x + p[1] * (x + eps * x * x); });
   };
-  for (const double eps : {1e-6, 0.5}) {
+  for (const double eps : {1e-5, 0.5}) {
     const Data d = sample([&](double x) { return model(eps)(x, {1.0, 2.0}); }, 0.0, 1.0, 20, 0.01);
     const FitResult f = fit_least_squares(model(eps), d.x, d.y, d.e, {0.0, 0.0});
     if (eps < 1e-3) {
