@@ -45,7 +45,8 @@ target_link_libraries(shear3d_mpi PUBLIC shear3d_parallel PRIVATE MPI::MPI_CXX)
 target_compile_options(shear3d_mpi PRIVATE -Wall -Wextra)
 
 # I/O: HDF5 run files and H5MD snapshots, and LAMMPS data files (text). The only code that includes
-# hdf5.h: HDF5 is PRIVATE, so its include directories do not reach users of the io headers.
+# hdf5.h or qpdf's headers (PDF metadata): both are PRIVATE, so their include directories do not reach
+# users of the io headers.
 add_library(shear3d_io STATIC
   io/h5_file.cpp
   io/atomic_file.cpp
@@ -61,7 +62,12 @@ add_library(shear3d_io STATIC
   io/pdf_info.cpp
 )
 find_package(PNG REQUIRED)
-target_link_libraries(shear3d_io PUBLIC shear3d_physics shear3d_revision PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json PNG::PNG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET GLOBAL libqpdf)  # GLOBAL: tests/ read PDFs back with it
+# qpdf 11 warns unless told which PointerHolder API its users expect; 4: none (it is not used here).
+set_property(TARGET PkgConfig::QPDF APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS POINTERHOLDER_TRANSITION=4)
+target_link_libraries(shear3d_io PUBLIC shear3d_physics shear3d_revision PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json PNG::PNG
+                                 PkgConfig::QPDF)
 target_compile_options(shear3d_io PRIVATE -Wall -Wextra -Wpedantic)
 
 # Analysis: the fits and reductions of the figures. Numerics only (Eigen); no files, no specs.

@@ -86,7 +86,7 @@ shear3d_add_test(test_hard_spec unit SOURCES unit/test_hard_spec.cpp LIBS shear3
 
 shear3d_add_test(test_analysis unit SOURCES unit/test_analysis.cpp LIBS shear3d_analysis)
 shear3d_add_test(test_least_squares unit SOURCES unit/test_least_squares.cpp LIBS shear3d_analysis)
-shear3d_add_test(test_plot_io io SOURCES unit/test_plot_io.cpp LIBS shear3d_io shear3d_plot)
+shear3d_add_test(test_plot_io io SOURCES unit/test_plot_io.cpp LIBS shear3d_io shear3d_plot PkgConfig::QPDF)
 
 # The domain decomposition under mpirun with 1 to 4 processes (oversubscribed on a 2-core machine). The
 # environment lets Open MPI run as root (CI containers), over shared memory, with more processes than cores.

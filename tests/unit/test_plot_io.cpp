@@ -1,10 +1,18 @@
-// Plot outputs: gnuplot runs write their files atomically (a failing script leaves no file), PNGs carry
-// provenance text chunks, and tables serialise to CSV with their header lines.
+// Plot outputs: gnuplot runs write their files atomically (a failing script leaves no file), PNGs and
+// PDFs carry provenance (text chunks; the /Info dictionary, checked with qpdf and poppler), and tables
+// serialise to CSV with their header lines.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <qpdf/QPDF.hh>
+#include <qpdf/QPDFObjectHandle.hh>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <regex>
+#include <string>
 
 #include "io/gnuplot.hpp"
 #include "io/pdf_info.hpp"
@@ -37,29 +45,75 @@ TEST_F(PlotIo, GnuplotWritesPngAndPdfAndPngCarriesProvenance) {
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }
 
-TEST_F(PlotIo, PdfGetsAnInformationDictionaryByIncrementalUpdate) {
+// What qpdf's library reads back from a PDF's /Info: key (without the slash) -> UTF-8 value.
+std::map<std::string, std::string> read_pdf_info(const fs::path& pdf) {
+  QPDF doc;
+  doc.setAttemptRecovery(false);
+  doc.processFile(pdf.c_str());
+  std::map<std::string, std::string> out;
+  QPDFObjectHandle info = doc.getTrailer().getKey("/Info");
+  if (!info.isDictionary()) return out;
+  for (const auto& key : info.getKeys())
+    if (info.getKey(key).isString()) out[key.substr(1)] = info.getKey(key).getUTF8Value();
+  return out;
+}
+
+// Runs a shell command, its output to `log`; its exit status.
+int run(const std::string& command, const fs::path& log) { return std::system((command + " >" + log.string() + " 2>&1").c_str()); }
+
+// The entries are set as text strings (parentheses, non-ASCII), the file passes qpdf --check and poppler
+// reads the title, cairo's own entries (Producer) stay, and no temp file is left; a file that is not a
+// PDF is an error and is left as it was.
+TEST_F(PlotIo, PdfGetsItsInformationDictionaryEntries) {
   const fs::path pdf = dir / "f.pdf";
   io::run_gnuplot(dir / "f.gp", "plot x\n", {{"pdfcairo size 2in,1.5in", pdf}});
-  const std::string before = io::read_text(pdf);
-  io::set_pdf_info(pdf, {{"Title", "Fig. (1)"}, {"Keywords", "runs 0123456789abcdef"}});
-  const std::string after = io::read_text(pdf);
-  EXPECT_EQ(after.substr(0, before.size()), before);  // the original bytes are kept
-  EXPECT_NE(after.find("/Title (Fig. \\(1\\))"), std::string::npos);
-  EXPECT_NE(after.find("/Keywords (runs 0123456789abcdef)"), std::string::npos);
-  // The new trailer points at the new dictionary and back at the old cross-reference section.
-  const auto trailer = after.substr(after.rfind("trailer"));
-  EXPECT_NE(trailer.find("/Info "), std::string::npos);
-  EXPECT_NE(trailer.find("/Prev "), std::string::npos);
-  EXPECT_EQ(after.substr(after.size() - 6), "%%EOF\n");
-  // The offsets are right: startxref points at the new section, its entry at the new object.
-  const auto sx = after.rfind("startxref");
-  const std::size_t xref = std::stoul(after.substr(sx + 10));
-  ASSERT_EQ(after.substr(xref, 5), "xref\n");
-  const auto section = after.substr(xref + 5);
-  const std::string object = section.substr(0, section.find(' '));
-  const std::size_t entry = std::stoul(section.substr(section.find('\n') + 1, 10));
-  EXPECT_EQ(after.substr(entry, object.size() + 6), object + " 0 obj");
+  ASSERT_EQ(read_pdf_info(pdf).count("Title"), 0u) << "gnuplot's PDF has no title yet";
+  const std::string producer = read_pdf_info(pdf)["Producer"];
+  io::set_pdf_info(pdf, {{"Title", "Fig. (1)"}, {"Creator", "shear3d 0123abc"}, {"Subject", "\u03c9/\u03a9 at the surface"},
+                         {"Keywords", "runs 0123456789abcdef"}, {"Author", "shear3d"}});
+  const auto info = read_pdf_info(pdf);
+  EXPECT_EQ(info.at("Title"), "Fig. (1)");
+  EXPECT_EQ(info.at("Creator"), "shear3d 0123abc");
+  EXPECT_EQ(info.at("Subject"), "\u03c9/\u03a9 at the surface");
+  EXPECT_EQ(info.at("Keywords"), "runs 0123456789abcdef");
+  EXPECT_EQ(info.at("Author"), "shear3d");
+  EXPECT_EQ(info.count("Producer") ? info.at("Producer") : "", producer) << "cairo's entries are kept";
+  EXPECT_EQ(run("qpdf --check " + pdf.string(), dir / "check.log"), 0) << io::read_text(dir / "check.log");
+  ASSERT_EQ(run("pdfinfo " + pdf.string(), dir / "pdfinfo.log"), 0) << io::read_text(dir / "pdfinfo.log");
+  const std::string poppler = io::read_text(dir / "pdfinfo.log");
+  EXPECT_TRUE(std::regex_search(poppler, std::regex("(^|\n)Title: +Fig\\. \\(1\\)\n"))) << poppler;
+  EXPECT_TRUE(std::regex_search(poppler, std::regex("\nSubject: +\u03c9/\u03a9 at the surface\n"))) << poppler;
+  // Setting again replaces, and the same entries on the same file give the same bytes (/ID from the contents).
+  io::set_pdf_info(pdf, {{"Title", "Fig. 2"}});
+  EXPECT_EQ(read_pdf_info(pdf).at("Title"), "Fig. 2");
+  EXPECT_EQ(read_pdf_info(pdf).at("Keywords"), "runs 0123456789abcdef");
+  fs::copy_file(pdf, dir / "g.pdf");
+  io::set_pdf_info(pdf, {{"Title", "Fig. 3"}});
+  io::set_pdf_info(dir / "g.pdf", {{"Title", "Fig. 3"}});
+  EXPECT_EQ(io::read_text(pdf), io::read_text(dir / "g.pdf"));
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+
+  const std::string script = io::read_text(dir / "f.gp");
   EXPECT_THROW(io::set_pdf_info(dir / "f.gp", {{"Title", "x"}}), std::runtime_error);
+  EXPECT_EQ(io::read_text(dir / "f.gp"), script);
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+// A PDF whose cross-reference is a stream (PDF 1.5, ISO 32000-1 7.5.8; qpdf --object-streams=generate
+// makes one, with no classic trailer) gets its entries too, and stays a valid PDF with an xref stream.
+TEST_F(PlotIo, PdfWithACrossReferenceStreamGetsItsEntriesToo) {
+  const fs::path plain = dir / "plain.pdf", pdf = dir / "xref_stream.pdf";
+  io::run_gnuplot(dir / "f.gp", "plot x\n", {{"pdfcairo size 2in,1.5in", plain}});
+  ASSERT_EQ(run("qpdf --object-streams=generate " + plain.string() + " " + pdf.string(), dir / "make.log"), 0) << io::read_text(dir / "make.log");
+  const std::string before = io::read_text(pdf);
+  ASSERT_NE(before.find("/XRef"), std::string::npos) << "qpdf made no cross-reference stream";
+  ASSERT_EQ(before.find("\ntrailer"), std::string::npos) << "the file still has a classic trailer";
+  io::set_pdf_info(pdf, {{"Title", "Fig. 4"}, {"Keywords", "runs fedcba9876543210"}});
+  const auto info = read_pdf_info(pdf);
+  EXPECT_EQ(info.at("Title"), "Fig. 4");
+  EXPECT_EQ(info.at("Keywords"), "runs fedcba9876543210");
+  EXPECT_EQ(run("qpdf --check " + pdf.string(), dir / "check.log"), 0) << io::read_text(dir / "check.log");
+  EXPECT_NE(io::read_text(pdf).find("/XRef"), std::string::npos) << "the object streams are kept";
 }
 
 TEST_F(PlotIo, AFailingScriptLeavesNoOutputAndSaysWhichScript) {
