@@ -69,6 +69,7 @@ TEST_F(PlotIo, PdfGetsItsInformationDictionaryEntries) {
   io::run_gnuplot(dir / "f.gp", "plot x\n", {{"pdfcairo size 2in,1.5in", pdf}});
   ASSERT_EQ(read_pdf_info(pdf).count("Title"), 0u) << "gnuplot's PDF has no title yet";
   const std::string producer = read_pdf_info(pdf)["Producer"];
+  ASSERT_NE(producer.find("cairo"), std::string::npos) << "cairo names itself as Producer";
   io::set_pdf_info(pdf, {{"Title", "Fig. (1)"}, {"Creator", "shear3d 0123abc"}, {"Subject", "\u03c9/\u03a9 at the surface"},
                          {"Keywords", "runs 0123456789abcdef"}, {"Author", "shear3d"}});
   const auto info = read_pdf_info(pdf);
@@ -113,7 +114,7 @@ TEST_F(PlotIo, PdfWithACrossReferenceStreamGetsItsEntriesToo) {
   EXPECT_EQ(info.at("Title"), "Fig. 4");
   EXPECT_EQ(info.at("Keywords"), "runs fedcba9876543210");
   EXPECT_EQ(run("qpdf --check " + pdf.string(), dir / "check.log"), 0) << io::read_text(dir / "check.log");
-  EXPECT_NE(io::read_text(pdf).find("/XRef"), std::string::npos) << "the object streams are kept";
+  EXPECT_NE(io::read_text(pdf).find("/XRef"), std::string::npos) << "the cross-reference stays a stream";
 }
 
 TEST_F(PlotIo, AFailingScriptLeavesNoOutputAndSaysWhichScript) {
