@@ -20,8 +20,11 @@ target_link_libraries(shear3d_render PRIVATE PkgConfig::OSMESA)
 target_compile_options(shear3d_render PRIVATE -Wall -Wextra)
 
 # Plotting: tables (CSV), running gnuplot (the only code that starts it), PNG text chunks and PDF
-# document information.
+# document information (libqpdf: the only code that includes its headers, PRIVATE).
 find_package(PNG REQUIRED)
+pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET GLOBAL libqpdf)  # GLOBAL: tests/ read PDFs back with it
+# qpdf 11 warns unless told which PointerHolder API its users expect; 4: none (it is not used here).
+set_property(TARGET PkgConfig::QPDF APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS POINTERHOLDER_TRANSITION=4)
 file(GLOB_RECURSE SHEAR3D_GNUPLOT_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.gp)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.cpp
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.cpp
@@ -30,7 +33,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.
 add_library(shear3d_plot STATIC plot/table.cpp plot/gnuplot.cpp plot/png_text.cpp plot/pdf_info.cpp
                                 ${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.cpp)
 target_include_directories(shear3d_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shear3d_plot PUBLIC shear3d_files PRIVATE PNG::PNG)
+target_link_libraries(shear3d_plot PUBLIC shear3d_files PRIVATE PNG::PNG PkgConfig::QPDF)
 target_compile_options(shear3d_plot PRIVATE -Wall -Wextra -Wpedantic)
 
 # The figures (one folder each), what they share (pipeline/), the claims report and the regression.

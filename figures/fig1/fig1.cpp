@@ -79,14 +79,14 @@ std::vector<std::string> fig1_outputs(const nlohmann::json&) { return {"fig1.png
 
 FigureUnit fig1_unit() {
   std::vector<FigureSetting> s;
-  s.push_back({"plot", "x", SettingKind::text, "\"H_m/R_s\"", "\"H/R_s\"",
-               "the x axis: the measured free surface H_m (with its standard error) or the fill height asked H"});
+  s.push_back(setting_of("plot", "x", SettingKind::text, "\"H_m/R_s\"", "\"H/R_s\"",
+               "the x axis: the measured free surface H_m (with its standard error) or the fill height asked H"));
   s.back().choices = {"H_m/R_s", "H/R_s"};
-  s.push_back({"plot", "H_star_line", SettingKind::number, "0.6", "0.7", "R_s: where the vertical dash-dot line is drawn (the paper's H*)"});
+  s.push_back(setting_of("plot", "H_star_line", SettingKind::number, "0.6", "0.7", "R_s: where the vertical dash-dot line is drawn (the paper's H*)"));
   s.back().min = 0.0, s.back().max = 2.0;
-  s.push_back({"plot", "theory", SettingKind::flag, "true", "false", "draw Fenistein's law and the Unger et al. minimum-dissipation R_c in (b)"});
-  s.push_back({"plot", "inset", SettingKind::flag, "true", "false", "draw the schematic of the cell beside (a)"});
-  s.push_back({"plot", "inset_H", SettingKind::number, "0.4", "0.8", "R_s: the fill height of the schematic and its minimum-dissipation band"});
+  s.push_back(setting_of("plot", "theory", SettingKind::flag, "true", "false", "draw Fenistein's law and the Unger et al. minimum-dissipation R_c in (b)"));
+  s.push_back(setting_of("plot", "inset", SettingKind::flag, "true", "false", "draw the schematic of the cell beside (a)"));
+  s.push_back(setting_of("plot", "inset_H", SettingKind::number, "0.4", "0.8", "R_s: the fill height of the schematic and its minimum-dissipation band"));
   s.back().min = 0.05, s.back().max = 1.2;
   return {"fig1", build_fig1, s, fig1_outputs};
 }

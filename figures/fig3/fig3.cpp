@@ -132,18 +132,18 @@ std::vector<std::string> fig3_outputs(const nlohmann::json&) { return {"fig3.png
 FigureUnit fig3_unit() {
   using spec::SettingKind;
   std::vector<spec::FigureSetting> s;
-  s.push_back({"analysis", "bands", SettingKind::numbers, "[0, 0.00024, 0.0024, 0.024, 0.24, 0.84, 1]",
-               "[0, 0.001, 0.01, 0.05, 0.3, 0.7, 1]", "the 7 ascending edges of the 6 bands of omega/Omega (the paper's caption)"});
+  s.push_back(setting_of("analysis", "bands", SettingKind::numbers, "[0, 0.00024, 0.0024, 0.024, 0.24, 0.84, 1]",
+               "[0, 0.001, 0.01, 0.05, 0.3, 0.7, 1]", "the 7 ascending edges of the 6 bands of omega/Omega (the paper's caption)"));
   s.back().length = 7, s.back().ascending = true, s.back().min = 0.0, s.back().max = 1.0;
-  s.push_back({"analysis", "min_grains", SettingKind::number, "0.5", "3",
-               "a bin whose mean grain count per sample (realisation 0) is below this is drawn as no data"});
+  s.push_back(setting_of("analysis", "min_grains", SettingKind::number, "0.5", "3",
+               "a bin whose mean grain count per sample (realisation 0) is below this is drawn as no data"));
   s.back().min = 0.0;
-  s.push_back({"plot", "colours", SettingKind::texts, "[\"white\", \"blue\", \"green\", \"yellow\", \"orange\", \"dark red\"]",
-               "[\"white\", \"light blue\", \"green\", \"yellow\", \"orange\", \"red\"]", "the 6 bands' colours, lowest first: a name or \"#rrggbb\""});
+  s.push_back(setting_of("plot", "colours", SettingKind::texts, "[\"white\", \"blue\", \"green\", \"yellow\", \"orange\", \"dark red\"]",
+               "[\"white\", \"light blue\", \"green\", \"yellow\", \"orange\", \"red\"]", "the 6 bands' colours, lowest first: a name or \"#rrggbb\""));
   s.back().length = 6;
   for (const auto& [name, c] : palette()) s.back().choices.push_back(name);
   s.back().choices.push_back("#rrggbb");
-  s.push_back({"plot", "contours", SettingKind::flag, "true", "false", "draw the iso-omega contours at the band edges"});
+  s.push_back(setting_of("plot", "contours", SettingKind::flag, "true", "false", "draw the iso-omega contours at the band edges"));
   return {"fig3", build_fig3, s, fig3_outputs};
 }
 

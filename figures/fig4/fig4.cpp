@@ -65,9 +65,9 @@ std::vector<std::string> fig4_outputs(const nlohmann::json&) { return {"fig4.png
 FigureUnit fig4_unit() {
   using spec::SettingKind;
   std::vector<spec::FigureSetting> s;
-  s.push_back({"plot", "fits", SettingKind::flag, "true", "false", "draw each height's gaussian fit in (a)"});
-  s.push_back({"plot", "collapse", SettingKind::flag, "true", "false", "draw the collapse onto exp(-x^2/2) as panel (b)"});
-  s.push_back({"plot", "collapse_x_max", SettingKind::number, "4", "2.5", "the h/sigma range of the collapse panel"});
+  s.push_back(setting_of("plot", "fits", SettingKind::flag, "true", "false", "draw each height's gaussian fit in (a)"));
+  s.push_back(setting_of("plot", "collapse", SettingKind::flag, "true", "false", "draw the collapse onto exp(-x^2/2) as panel (b)"));
+  s.push_back(setting_of("plot", "collapse_x_max", SettingKind::number, "4", "2.5", "the h/sigma range of the collapse panel"));
   s.back().min = 0.5, s.back().max = 20.0;
   return {"fig4", build_fig4, s, fig4_outputs};
 }

@@ -90,20 +90,20 @@ std::vector<std::string> fig5_outputs(const nlohmann::json&) { return {"fig5.png
 FigureUnit fig5_unit() {
   using spec::SettingKind;
   std::vector<spec::FigureSetting> s;
-  s.push_back({"paper", "H_star", SettingKind::number, "0.6", "0.65", "R_s: the paper's onset of axial shear H* (also the claims report's)"});
+  s.push_back(setting_of("paper", "H_star", SettingKind::number, "0.6", "0.65", "R_s: the paper's onset of axial shear H* (also the claims report's)"));
   s.back().min = 0.0, s.back().max = 2.0;
-  s.push_back({"paper", "H_star_err", SettingKind::number, "0.02", "0.05", "R_s: its error in the paper"});
+  s.push_back(setting_of("paper", "H_star_err", SettingKind::number, "0.02", "0.05", "R_s: its error in the paper"));
   s.back().min = 0.0, s.back().max = 1.0;
-  s.push_back({"paper", "sigma", SettingKind::number, "0.18", "0.25", "R_s: the paper's axial width sigma (also the claims report's)"});
+  s.push_back(setting_of("paper", "sigma", SettingKind::number, "0.18", "0.25", "R_s: the paper's axial width sigma (also the claims report's)"));
   s.back().min = 0.0, s.back().max = 2.0;
-  s.push_back({"plot", "x", SettingKind::text, "\"H_m/R_s\"", "\"H/R_s\"",
-               "the x axis: the measured free surface H_m (with its standard error) or the fill height asked H"});
+  s.push_back(setting_of("plot", "x", SettingKind::text, "\"H_m/R_s\"", "\"H/R_s\"",
+               "the x axis: the measured free surface H_m (with its standard error) or the fill height asked H"));
   s.back().choices = {"H_m/R_s", "H/R_s"};
-  s.push_back({"plot", "radial_width", SettingKind::text, "\"W/sqrt2\"", "\"W\"",
-               "the surface erf width as W/sqrt(2) (the gaussian width of its derivative, comparable with sigma) or W"});
+  s.push_back(setting_of("plot", "radial_width", SettingKind::text, "\"W/sqrt2\"", "\"W\"",
+               "the surface erf width as W/sqrt(2) (the gaussian width of its derivative, comparable with sigma) or W"));
   s.back().choices = {"W/sqrt2", "W"};
-  s.push_back({"plot", "sigma_line", SettingKind::flag, "true", "false", "draw the paper's sigma as a dashed line in (a)"});
-  s.push_back({"plot", "H_star_band", SettingKind::flag, "true", "false", "shade the paper's H* +- its error in (b)"});
+  s.push_back(setting_of("plot", "sigma_line", SettingKind::flag, "true", "false", "draw the paper's sigma as a dashed line in (a)"));
+  s.push_back(setting_of("plot", "H_star_band", SettingKind::flag, "true", "false", "shade the paper's H* +- its error in (b)"));
   return {"fig5", build_fig5, s, fig5_outputs};
 }
 

@@ -20,6 +20,15 @@ struct FigureUnit {
   std::vector<std::string> (*outputs)(const nlohmann::json& figure_plan);  // file names under RESULTS
 };
 
+// A setting's declaration (bounds, lengths and choices are set on the result where they apply).
+inline spec::FigureSetting setting_of(std::string section, std::string key, spec::SettingKind kind, std::string default_json,
+                                      std::string alternative_json, std::string doc) {
+  spec::FigureSetting s;
+  s.section = std::move(section), s.key = std::move(key), s.kind = kind;
+  s.default_json = std::move(default_json), s.alternative_json = std::move(alternative_json), s.doc = std::move(doc);
+  return s;
+}
+
 const std::vector<FigureUnit>& figure_units();
 const FigureUnit* figure_unit(const std::string& name);  // nullptr: the figure is only gathered
 spec::FigureSettingTable figure_setting_table();

@@ -24,18 +24,18 @@ using spec::SpecError;
 // A made-up figure's settings, one of each kind (the real ones are the figures' own: figures/figN/).
 spec::FigureSettingTable test_settings() {
   std::vector<FigureSetting> s;
-  s.push_back({"plot", "log_y", SettingKind::flag, "true", "false", "log axis"});
-  s.push_back({"plot", "line", SettingKind::number, "0.6", "0.7", "R_s"});
+  s.push_back(app::figures::setting_of("plot", "log_y", SettingKind::flag, "true", "false", "log axis"));
+  s.push_back(app::figures::setting_of("plot", "line", SettingKind::number, "0.6", "0.7", "R_s"));
   s.back().min = 0.0, s.back().max = 2.0;
-  s.push_back({"plot", "colours", SettingKind::texts, "[\"white\", \"blue\"]", "[\"blue\", \"white\"]", "two colours"});
+  s.push_back(app::figures::setting_of("plot", "colours", SettingKind::texts, "[\"white\", \"blue\"]", "[\"blue\", \"white\"]", "two colours"));
   s.back().length = 2, s.back().choices = {"white", "blue", "#rrggbb"};
-  s.push_back({"plot", "x", SettingKind::text, "\"H\"", "\"H_m\"", "axis"});
+  s.push_back(app::figures::setting_of("plot", "x", SettingKind::text, "\"H\"", "\"H_m\"", "axis"));
   s.back().choices = {"H", "H_m"};
-  s.push_back({"analysis", "bands", SettingKind::numbers, "[0, 0.5, 1]", "[0, 0.2, 1]", "edges"});
+  s.push_back(app::figures::setting_of("analysis", "bands", SettingKind::numbers, "[0, 0.5, 1]", "[0, 0.2, 1]", "edges"));
   s.back().length = 3, s.back().ascending = true, s.back().min = 0.0, s.back().max = 1.0;
-  s.push_back({"analysis", "h_over_H", SettingKind::number_lists, "[[0.5]]", "[[0.2, 0.4]]", "per panel"});
+  s.push_back(app::figures::setting_of("analysis", "h_over_H", SettingKind::number_lists, "[[0.5]]", "[[0.2, 0.4]]", "per panel"));
   s.back().min = 0.0, s.back().max = 1.0;
-  s.push_back({"paper", "sigma", SettingKind::number, "0.18", "0.2", "R_s"});
+  s.push_back(app::figures::setting_of("paper", "sigma", SettingKind::number, "0.18", "0.2", "R_s"));
   return {{"fig2", s}, {"fig9", s}};
 }
 
@@ -116,6 +116,27 @@ TEST(FigureSpec, SettingsAreCheckedLocatedAndResolvedWithDefaults) {
   } catch (const SpecError& e) {
     EXPECT_TRUE(starts_with(e.what(), "fig7.toml:6:1: unknown key 'log_y' in [plot] (fig7 reads no [plot] settings)")) << e.what();
   }
+}
+
+// Every figure's declared settings: the default and the alternative (what tests/cli/test_figure_settings.sh
+// sets to see the drawing change) are valid values of their own declaration, and differ.
+TEST(FigureSpec, EveryDeclaredSettingsDefaultAndAlternativeAreValidAndDiffer) {
+  const auto table = app::figures::figure_setting_table();
+  ASSERT_EQ(table.size(), 5u);
+  for (const auto& [figure, settings] : table)
+    for (const auto& k : settings) {
+      EXPECT_NE(k.default_json, k.alternative_json) << figure << " " << k.key;
+      for (const std::string* value : {&k.default_json, &k.alternative_json}) {
+        const std::string text = kTitle + "[runs]\nfill_heights = \"sweep\"\n[" + k.section + "]\n" + k.key + " = " + *value + "\n";
+        try {
+          const auto f = spec::parse_figure_spec(text, figure + ".toml", 10.0, table);
+          const std::string& json = k.section == "analysis" ? f.analysis_json : k.section == "plot" ? f.plot_json : f.paper_json;
+          EXPECT_NE(json.find("\"" + k.key + "\": "), std::string::npos) << json;
+        } catch (const SpecError& e) {
+          ADD_FAILURE() << figure << " " << k.section << "." << k.key << " = " << *value << ": " << e.what();
+        }
+      }
+    }
 }
 
 TEST(FigureSpec, PicksTheNearestHeightOfTheSweepForEachRequestedOne) {
