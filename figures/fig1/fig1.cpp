@@ -44,7 +44,7 @@ void build_fig1(const FigureContext& ctx) {
   const auto theory_csv = write_table(ctx, ctx.name + "_theory", theory);
 
   GnuplotVariables v;
-  v.string("caption", caption_line(ctx, "x: one realisation"));
+  v.string("caption", caption_line(ctx, "error bars: standard error over realisations (x: one realisation)"));
   v.string("csv", sim_csv.string());
   v.string("theory_csv", theory_csv.string());
   const bool measured = text_setting(ctx, "plot", "x") == "H_m/R_s";
@@ -68,7 +68,7 @@ void build_fig1(const FigureContext& ctx) {
     v.string("schematic", "");
   }
   char inset_title[96];
-  std::snprintf(inset_title, sizeof inset_title, "the cell at H = %g R_s\\nand its min.-dissipation band", inset_h);
+  std::snprintf(inset_title, sizeof inset_title, "cell, H = %g R_s; blue: min.-dissip. band", inset_h);
   v.string("schematic_title", inset_title);
   render(ctx, v, "Fig. 1: surface flow versus filling height");
 }

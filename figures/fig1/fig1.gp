@@ -32,8 +32,8 @@ set ylabel 'R_c / R_s'
 set key at screen 0.745, screen 0.40 left top Left reverse font ',14' spacing 1.2
 set label 1 '(b)' at graph 0.02, graph 0.92 font ',20'
 unset label 2
-max_shear = pooled(csv, 18, series_point[1], 1.6, series_colour[1], 'max. shear rate (R_c of the paper)')
-centre = pooled(csv, 14, 6, 1.2, series_colour[2], 'erf centre')
+max_shear = pooled(csv, 18, series_point[1], 1.6, series_colour[1], 'R_c: max. shear rate (as the paper)')
+centre = pooled(csv, 14, 6, 1.2, series_colour[2], 'R_c: erf centre')
 if (theory) {
   plot @max_shear, @centre, \
        theory_csv using 1:2 with lines dt 3 lw 2 lc rgb 'black' title 'Fenistein et al. 1 - (H/R_s)^{2.5}', \

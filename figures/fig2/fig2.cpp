@@ -111,7 +111,7 @@ FigureUnit fig2_unit() {
   s.push_back(setting_of("analysis", "h_over_H", SettingKind::number_lists, "[[0.19, 0.5, 0.85], [0.11, 0.23, 0.3, 0.43, 0.7]]",
                "[[0.3, 0.6], [0.2, 0.5]]", "per panel ([runs] fill_heights), the heights h/H of the curves: each the field's height bin holding h"));
   s.back().min = 0.0, s.back().max = 1.0;
-  s.push_back(setting_of("plot", "log_y", spec::SettingKind::flag, "true", "false", "omega/Omega on a logarithmic axis (10^-4 .. 2) or a linear one (0 .. 1.1)"));
+  s.push_back(setting_of("plot", "log_y", spec::SettingKind::flag, "true", "false", "omega/Omega on a logarithmic axis (from 10^-4) or a linear one"));
   s.push_back(setting_of("plot", "R_s_line", spec::SettingKind::flag, "true", "false", "mark r = R_s, the split, with a vertical line"));
   s.push_back(setting_of("plot", "inset", spec::SettingKind::flag, "true", "false", "draw the slice of the first panel's final pack with tracers in (a)"));
   return {"fig2", build_fig2, s, fig2_outputs};

@@ -1,18 +1,20 @@
 # Fig. 2: omega(r)/Omega at several heights, one panel per fill height (figures/fig2/fig2.cpp sets:
 # n_panels, the arrays csvs, titles and curves (per panel), log_y, R_s_line, r_max,
 # slice (the inset picture, '' for none)).
-set multiplot layout 1, n_panels margins 0.07, 0.98, 0.11, 0.90 spacing 0.07, 0
+# Panels side by side (placed by hand, not by a layout, so the inset can go where the data leave room).
+set multiplot
+w = 1.0 / n_panels
 set xrange [0:r_max]
 set xlabel 'r / R_s'
 set ylabel 'ω / Ω'
 if (log_y) {
   set logscale y
-  set yrange [1e-4:2]
+  set yrange [1e-4:*]
   set format y '10^{%T}'
   set key bottom left
 } else {
   unset logscale y
-  set yrange [-0.05:1.1]
+  set yrange [-0.05:*]
   set format y '%g'
   set key top right
 }
@@ -24,14 +26,16 @@ do for [p = 1:n_panels] {
   file = csvs[p]
   n = int(curves[p])
   set title titles[p]
+  set origin (p - 1) * w, 0.0
+  set size w, 0.95
   # column 2 + 4j: the mean of curve j, 3 + 4j its standard error
   plot for [j = 0:n - 1] file using 1:(column(2 + 4 * j)):(column(3 + 4 * j)) with yerrorlines \
        pt series_point[j + 1] ps 0.9 lc rgb series_colour[j + 1] lw 1.5 title columnheader(2 + 4 * j)
 }
 if (strlen(slice) > 0) {
-  set origin 0.09, 0.16
+  set origin 0.09, 0.30
   set size 0.2, 0.28
-  unset title
+  set title 'slice at h = H/2, 5% tracers' font ',12'
   unset xlabel
   unset ylabel
   unset logscale y

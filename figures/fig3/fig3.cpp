@@ -49,14 +49,24 @@ void build_fig3(const FigureContext& ctx) {
   std::vector<render::Rgba> colours;
   for (const auto& c : setting(ctx, "plot", "colours")) names.push_back(c.get<std::string>()), colours.push_back(colour_of(names.back()));
   const double min_grains = number_setting(ctx, "analysis", "min_grains");
+  const bool fill_gaps = flag_setting(ctx, "analysis", "fill_gaps");
   const bool contours = flag_setting(ctx, "plot", "contours");
+  // The maps' top: the highest bin holding data in any panel, and a bin more (above it only no data).
   double h_top = 0.0;
-  for (const auto& run : ctx.runs) h_top = std::max(h_top, run.ensemble.at("field").at("h_edges").back().get<double>() / rs);
+  for (const auto& run : ctx.runs) {
+    const auto& f = run.ensemble.at("field");
+    const std::size_t n_r = f.at("n_r").get<std::size_t>();
+    const auto mean = pooled_bins(run, "field").mean;
+    const auto& edges = f.at("h_edges");
+    for (std::size_t i = 0; i < mean.size(); ++i)
+      if (std::isfinite(mean[i])) h_top = std::max(h_top, edges.at(std::min(edges.size() - 1, i / n_r + 2)).get<double>() / rs);
+  }
   plot::Table t;
   t.columns = {"panel", "H_over_Rs", "r_over_Rs", "h_over_Rs"};
   add_pooled_columns(t, "omega_over_Omega");
   t.columns.push_back("grains");
   t.columns.push_back("band");
+  t.columns.push_back("gap_filled");
   GnuplotVariables v;
   v.string("caption", caption_line(ctx, "maps: the mean over realisations (per-bin standard errors in fig3.csv)"));
   std::vector<std::string> maps, titles;
@@ -77,18 +87,34 @@ void build_fig3(const FigureContext& ctx) {
     m.levels = levels;
     m.colours = colours;
     m.contours = contours;
-    for (std::size_t i = 0; i < pooled_field.mean.size(); ++i) {
-      // Realisation 0's mean grains per bin per sample: a bin with fewer is too sparse to draw.
+    // Drawn: the mean over realisations where realisation 0 has at least min_grains grains per sample;
+    // with fill_gaps, an empty bin between two drawn ones above and below (a layering gap: no grain
+    // centre sits there, the grains around it span it) takes their mean.
+    const std::size_t n_bins = pooled_field.mean.size(), n_h = n_bins / n_r;
+    std::vector<double> drawn(n_bins, NAN);
+    std::vector<int> filled(n_bins, 0);
+    for (std::size_t i = 0; i < n_bins; ++i) {
       const double grains = i < run.data.count.size() ? run.data.count[i] : NAN;
-      const double mean = pooled_field.mean[i];
-      const double v_drawn = std::isfinite(grains) && grains >= min_grains ? mean : NAN;
-      m.ratio.push_back(v_drawn);
+      if (std::isfinite(grains) && grains >= min_grains) drawn[i] = pooled_field.mean[i];
+    }
+    if (fill_gaps) {
+      const std::vector<double> before = drawn;
+      for (std::size_t ih = 1; ih + 1 < n_h; ++ih)
+        for (std::size_t ir = 0; ir < n_r; ++ir) {
+          const std::size_t i = ih * n_r + ir;
+          if (std::isnan(before[i]) && std::isfinite(before[i - n_r]) && std::isfinite(before[i + n_r]))
+            drawn[i] = 0.5 * (before[i - n_r] + before[i + n_r]), filled[i] = 1;
+        }
+    }
+    m.ratio = drawn;
+    for (std::size_t i = 0; i < n_bins; ++i) {
       const std::size_t ih = i / n_r, ir = i % n_r;
       std::vector<double> row{static_cast<double>(panel), run.H_over_Rs, 0.5 * (m.r_edges[ir] + m.r_edges[ir + 1]),
                               0.5 * (m.h_edges[ih] + m.h_edges[ih + 1])};
-      push_pooled(row, {mean, pooled_field.sem[i], pooled_field.within[i], pooled_field.n[i]});
-      row.push_back(grains);
-      row.push_back(std::isnan(v_drawn) ? NAN : static_cast<double>(render::band_of(m, v_drawn)));
+      push_pooled(row, {pooled_field.mean[i], pooled_field.sem[i], pooled_field.within[i], pooled_field.n[i]});
+      row.push_back(i < run.data.count.size() ? run.data.count[i] : NAN);
+      row.push_back(std::isnan(drawn[i]) ? NAN : static_cast<double>(render::band_of(m, drawn[i])));
+      row.push_back(filled[i]);
       t.add(row);
     }
     const auto map_png = ctx.work / ("map" + std::to_string(panel) + ".png");
@@ -120,9 +146,9 @@ void build_fig3(const FigureContext& ctx) {
   v.string("no_data_text", sparse);
   t.header.push_back("omega/Omega per (r, h) bin: mean over realisations, _sem its standard error, _n realisations with grains "
                      "there, _within the mean within-run error; grains: realisation 0's mean grains per bin per sample; band: index "
-                     "into analysis.bands " + setting(ctx, "analysis", "bands").dump() + " (nan: drawn as no data)");
+                     "into analysis.bands " + setting(ctx, "analysis", "bands").dump() + " (nan: drawn as no data); gap_filled: 1 where analysis.fill_gaps drew the mean of the bins above and below");
   write_table(ctx, ctx.name, t);
-  render(ctx, v, "Fig. 3: cross-sections of omega/Omega");
+  render(ctx, v, "Fig. 3: cross-sections of omega/Omega", 1400, 1300);
 }
 
 std::vector<std::string> fig3_outputs(const nlohmann::json&) { return {"fig3.png", "fig3.pdf", "fig3.csv"}; }
@@ -135,6 +161,8 @@ FigureUnit fig3_unit() {
   s.push_back(setting_of("analysis", "bands", SettingKind::numbers, "[0, 0.00024, 0.0024, 0.024, 0.24, 0.84, 1]",
                "[0, 0.001, 0.01, 0.05, 0.3, 0.7, 1]", "the 7 ascending edges of the 6 bands of omega/Omega (the paper's caption)"));
   s.back().length = 7, s.back().ascending = true, s.back().min = 0.0, s.back().max = 1.0;
+  s.push_back(setting_of("analysis", "fill_gaps", SettingKind::flag, "true", "false",
+               "draw an empty bin between two drawn bins above and below (a layering gap) as their mean"));
   s.push_back(setting_of("analysis", "min_grains", SettingKind::number, "0.5", "3",
                "a bin whose mean grain count per sample (realisation 0) is below this is drawn as no data"));
   s.back().min = 0.0;

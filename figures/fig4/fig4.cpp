@@ -46,9 +46,10 @@ void build_fig4(const FigureContext& ctx) {
                      "(nan: no realisation decays or every fit flagged)");
   const auto csv = write_table(ctx, ctx.name, t);
   GnuplotVariables v;
-  v.string("caption", caption_line(ctx, "curves: the gaussian of the realisations' mean a and σ"));
+  v.string("caption", caption_line(ctx, "error bars: standard error over realisations; curves: the realisations' mean a and σ"));
   v.string("csv", csv.string());
   v.number("n_runs", k);
+  v.number("axis_radius", ctx.runs.front().data.axis_radius);
   v.numbers("a_mean", a_means);
   v.numbers("sigma_mean", sigma_means);
   v.strings("titles", titles);

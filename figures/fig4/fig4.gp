@@ -1,16 +1,16 @@
 # Fig. 4: (a) omega(h)/Omega on the axis with the gaussian fits, (b) the collapse (figures/fig4/fig4.cpp
-# sets: csv, n_runs, the arrays a_mean, sigma_mean and titles, fits, collapse, collapse_x_max).
+# sets: csv, axis_radius (d), n_runs, the arrays a_mean, sigma_mean and titles, fits, collapse, collapse_x_max).
 if (collapse) {
-  set multiplot layout 1, 2 margins 0.08, 0.98, 0.11, 0.90 spacing 0.09, 0
+  set multiplot layout 1, 2 margins 0.1, 0.98, 0.11, 0.90 spacing 0.1, 0
 } else {
-  set multiplot layout 1, 1 margins 0.08, 0.98, 0.11, 0.90
+  set multiplot layout 1, 1 margins 0.1, 0.98, 0.11, 0.90
 }
 set xlabel 'h / R_s'
 set ylabel 'ω / Ω'
 set autoscale
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
 set key top right
-set title '(a) ω(h) on the axis, r < 1 d'
+set title sprintf('(a) ω(h) on the axis, r < %g d', axis_radius)
 gauss(x, a, s) = a + (1 - a) * exp(-x**2 / (2 * s**2))
 if (fits) {
   plot for [k = 0:n_runs - 1] csv using ($1 == k ? $3 : NaN):4:5 with yerrorbars pt series_point[k + 1] ps 1.1 \

@@ -62,7 +62,7 @@ void build_fig5(const FigureContext& ctx) {
   t.header.push_back("H* fit: " + fit.dump());
   const auto csv = write_table(ctx, ctx.name, t);
   GnuplotVariables v;
-  v.string("caption", caption_line(ctx, "x: one realisation; H*: mean and standard error of the realisations' fits"));
+  v.string("caption", caption_line(ctx, "error bars: standard error over realisations (x: one); H*: mean and s.e. of the realisations' fits"));
   v.string("csv", csv.string());
   const bool measured = text_setting(ctx, "plot", "x") == "H_m/R_s";
   v.number("xcol", measured ? 2 : 1);

@@ -6,7 +6,7 @@ set multiplot
 set xrange [0:1.2]
 set xlabel x_label
 set autoscale y
-set offsets 0, 0, graph 0.06, graph 0.06
+set offsets 0, 0, graph 0.06, 0
 
 # (a) the widths
 set origin 0.0, 0.0
@@ -28,8 +28,8 @@ set origin 0.56, 0.0
 set size 0.44, 0.95
 set ylabel 'a,  ω_0 / Ω'
 set yrange [0:*]
-set key bottom left opaque box lc rgb '#bbbbbb' font ',14' spacing 1.0
-set label 1 '(b)' at graph 0.9, graph 0.94 font ',20'
+set key top right opaque box lc rgb '#bbbbbb' font ',14' spacing 1.0
+set label 1 '(b)' at graph 0.04, graph 0.06 font ',20'
 unset object
 if (H_star_band) {
   set object 1 rect from H_star_paper - H_star_paper_err, graph 0 to H_star_paper + H_star_paper_err, graph 1 \
@@ -40,7 +40,7 @@ a_points = pooled(csv, 14, series_point[1], 1.2, series_colour[1], 'a (axial off
 omega0_points = pooled(csv, 18, 8, 1.2, series_colour[3], 'ω_0 (surface, Fig. 1)')
 if (H_star_n > 0) {
   set arrow 2 from H_star, graph 0 to H_star, graph 1 nohead dt 4 lw 1.5 lc rgb 'black'
-  set label 4 sprintf('H* = %.3f ± %.3f', H_star, H_star_err) at H_star, graph 0.08 right offset -0.5, 0 font ',13'
+  set label 4 sprintf('H* = %.3f ± %.3f', H_star, H_star_err) at H_star, graph 0.16 left offset 0.5, 0 font ',13'
   onset(x) = x < H_star ? 1 : exp(-(x - H_star) / lambda)
   plot @a_points, @omega0_points, onset(x) with lines lw 2 lc rgb 'black' title sprintf('fit min(1, e^{-(H - H*)/λ}), n = %d', H_star_n)
 } else {

@@ -79,9 +79,8 @@ std::string text_setting(const FigureContext& ctx, const std::string& section, c
 std::string caption_line(const FigureContext& ctx, const std::string& extra) {
   char rs[32];
   std::snprintf(rs, sizeof rs, "%g", ctx.split_radius);
-  return std::string("shear3d, preset ") + ctx.preset + ": R_s = " + rs + " d (the paper: 29.2 d), " +
-         std::to_string(ctx.runs.size()) + " fill height(s) x " + std::to_string(ctx.realisations) +
-         " realisation(s); error bars: standard error over realisations" + (extra.empty() ? "" : "; " + extra);
+  return std::string("shear3d, preset ") + ctx.preset + ": R_s = " + rs + " d (paper: 29.2 d), " + std::to_string(ctx.runs.size()) +
+         " heights x " + std::to_string(ctx.realisations) + " realisations; " + (extra.empty() ? "error bars: standard error over realisations" : extra);
 }
 
 void GnuplotVariables::number(const std::string& name, double v) {
@@ -120,15 +119,15 @@ void GnuplotVariables::numbers(const std::string& name, const std::vector<double
   text += v.empty() ? "NaN]\n" : "]\n";
 }
 
-void render(const FigureContext& ctx, const GnuplotVariables& vars, const std::string& title) {
+void render(const FigureContext& ctx, const GnuplotVariables& vars, const std::string& title, int width_px, int height_px) {
   const fs::path png = ctx.results / (ctx.name + ".png"), pdf = ctx.results / (ctx.name + ".pdf");
   const std::string script = "# " + ctx.name + ", drawn by shear3d " + code_revision() + " (figures/" + ctx.name + "/" + ctx.name +
                              ".gp after figures/plot/style.gp); rerun with gnuplot -e \"set terminal pngcairo; set output 'x.png'\" this file\n" +
                              "set datafile separator ','\nset datafile commentschars '#'\n" + vars.text + "\n" +
                              std::string(plot::gnuplot_script("style")) + "\n" + std::string(plot::gnuplot_script(ctx.name));
   io::run_gnuplot(ctx.work / (ctx.name + ".gp"), script,
-                  {{"pngcairo size 1400,1000 font 'DejaVu Sans,18' linewidth 2", png},
-                   {"pdfcairo size 7in,5in font 'DejaVu Sans,9'", pdf}});
+                  {{"pngcairo size " + std::to_string(width_px) + "," + std::to_string(height_px) + " font 'DejaVu Sans,18' linewidth 2", png},
+                   {"pdfcairo size 7in," + std::to_string(7.0 * height_px / width_px) + "in font 'DejaVu Sans,9'", pdf}});
   io::add_png_text(png, {{"Title", title}, {"Software", std::string("shear3d ") + code_revision()},
                          {"Source", ctx.provenance[1] + "; " + ctx.provenance[2]}, {"Comment", ctx.provenance[0]}});
   io::set_pdf_info(pdf, {{"Title", title}, {"Creator", std::string("shear3d ") + code_revision()},

@@ -77,7 +77,8 @@ std::filesystem::path write_table(const FigureContext& ctx, const std::string& f
 // Runs the figure's gnuplot script (figures/<figure>/<figure>.gp, after figures/plot/style.gp, with
 // `vars` defined first) into RESULTS/<figure>.png and .pdf, keeps the whole script as
 // RESULTS/<figure>/<figure>.gp, and stamps the PNG and PDF with the provenance.
-void render(const FigureContext& ctx, const GnuplotVariables& vars, const std::string& title);
+void render(const FigureContext& ctx, const GnuplotVariables& vars, const std::string& title, int width_px = 1400,
+            int height_px = 1000);
 
 // A pooled number of the ensemble (pool_command.cpp: numbers.<quantity>), NaN where no realisation has it.
 Pooled pooled(const FigureRun& run, const std::string& quantity);

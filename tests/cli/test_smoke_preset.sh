@@ -44,6 +44,8 @@ print("every claim has an ensemble value, standard error and n >= 3; every figur
 PY
 [ -s "$tmp/smoke/fig3.png" ] || { echo "no fig3.png"; exit 1; }
 cat "$tmp/smoke/REPORT.md"
+# every figure setting changes what its figure draws, on these runs (the figures are left as they were)
+"$(dirname "${BASH_SOURCE[0]}")/test_figure_settings.sh" "$bin" "$exp" smoke "$tmp/smoke"
 # the figure regression against the committed reference
 "$bin" regress "$tmp/smoke" "$(dirname "$exp")/figures/reference/smoke"
 # ... and the check can fail: a number moved beyond its tolerance, and a figure drawn differently
