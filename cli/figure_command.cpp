@@ -34,7 +34,8 @@ int figure_command(const std::string& figure_plan) {
                            {"wall_s", d.wall_s},
                            {"analysis", fs::exists(analysis) ? nlohmann::json::parse(io::read_text(analysis)) : nlohmann::json()}});
   }
-  // Draw it (if this figure has a builder), then mark it done: runs.json is the make target.
+  // Draw it (if this figure has a builder), then mark it done: runs.json, written last, is one of the figure's
+  // make targets (with every file it draws, all of one grouped rule), so a figure stopped half-way is redone.
   const std::string name = out["figure"].get<std::string>();
   if (const auto* unit = figures::figure_unit(name)) {
     unit->build(figures::load_figure(figure_plan));

@@ -76,6 +76,15 @@ std::string pool_rule(const std::string& ensemble_file, const std::string& plan_
   return fmt::format("{0}: {1}{2}\n\t$(SHEAR3D) pool {1} {3}\n\n", ensemble_file, plan_json, deps, label);
 }
 
+std::string grouped_rule(const std::vector<std::string>& targets, const std::vector<std::string>& prerequisites,
+                         const std::string& recipe) {
+  std::string out;
+  for (const auto& t : targets) out += (out.empty() ? "" : " ") + t;
+  out += targets.size() > 1 ? " &:" : ":";
+  for (const auto& p : prerequisites) out += " " + p;
+  return out + "\n\t" + recipe + "\n\n";
+}
+
 namespace {
 // A hard link (the same bits, no space), or a copy where the trees are on different file systems.
 void link_or_copy(const fs::path& from, const fs::path& to) {

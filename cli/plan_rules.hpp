@@ -28,6 +28,11 @@ std::string run_rule(const std::string& run_dir, const std::string& pack_path, b
 std::string analysis_rule(const std::string& run_dir);
 std::string pool_rule(const std::string& ensemble_file, const std::string& plan_json, const std::vector<std::string>& run_dirs,
                       const std::string& label);
+// One recipe that makes all of `targets` at once: a grouped rule (GNU make >= 4.3, `&:`) when there are
+// several, so make runs it once for the group and remakes the group when any target is missing or older
+// than a prerequisite.
+std::string grouped_rule(const std::vector<std::string>& targets, const std::vector<std::string>& prerequisites,
+                         const std::string& recipe);
 
 // Hard-links a finished run directory (run.h5 present) or pack file of the same id from one of the
 // `trees` (other results directories) into place, if it is not there yet. True if it is there after.
