@@ -55,8 +55,8 @@ contains summary_reused "$tmp/out" "0 runs done, 2 reused"
 ids "$R" >"$tmp/ids_before"
 run_file=$(ls "$R"/runs/*/run.h5 | head -1); t_run=$(mtime "$run_file")
 t_fig1=$(mtime "$R/fig1/runs.json"); t_fig2=$(mtime "$R/fig2/runs.json")
-sed -i 's/^log_y = true$/log_y = false/' "$exp/fig2.toml"
-grep -q '^log_y = false$' "$exp/fig2.toml" && ok || bad "plot change: could not restyle fig2.toml"
+sed -i 's/^log_y = true\( .*\)\?$/log_y = false\1/' "$exp/fig2.toml"
+grep -q '^log_y = false\b' "$exp/fig2.toml" && ok || bad "plot change: could not restyle fig2.toml"
 expect plot_replan 0 "$bin" plan "$exp" --preset tiny --results "$R"
 ids "$R" >"$tmp/ids_after"
 cmp -s "$tmp/ids_before" "$tmp/ids_after" && ok || bad "plot change: run ids changed"
