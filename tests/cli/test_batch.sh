@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The batch runner's contract, on a tiny study (R_s = 4 d, two fill heights, seconds of simulation):
 # plan -> shared pack -> runs -> figure manifests through the generated makefile; finished runs are
-# reused; a plot-only change re-renders without re-simulating; a physics change re-runs only the runs it
+# reused; a plot-only change re-renders without re-simulating; every output (picture, table, manifest,
+# report) is a make target, remade alone when deleted, and new drawing code (RESULTS/figures.rev) redraws
+# every figure; a physics change re-runs only the runs it
 # touches (and keeps the pack when the pack's physics did not change); a failed run does not stop the
 # others (-k); stale plans are refused; runs start from a pack, an earlier run's state or a LAMMPS file;
 # several realisations per height are pooled into ensembles.
@@ -65,6 +67,66 @@ expect plot_make 0 make_graph all
 [ "$(mtime "$run_file")" = "$t_run" ] && ok || bad "plot change: a run was re-simulated"
 [ "$(mtime "$R/fig1/runs.json")" = "$t_fig1" ] && ok || bad "plot change: fig1 was rebuilt"
 [ "$(mtime "$R/fig2/runs.json")" != "$t_fig2" ] && ok || bad "plot change: fig2 was not rebuilt"
+
+# 3b. every output is a make target: each file a figure draws (and its runs.json), REPORT.md and summary.json,
+# deleted in turn, comes back with its figure's (or the report's) make target, which runs that one command
+# and re-simulates nothing; then `all` has nothing left to do. A new drawing code revision (RESULTS/figures.rev)
+# redraws every figure and the report; a re-plan writes the binary's revision back, and only when it changed;
+# deleted, make writes it back.
+t3b=$(date +%s%N)
+computed() { for f in "$R"/runs/*/run.h5 "$R"/runs/*/analysis.json "$R"/ensemble/*.json; do echo "$f $(mtime "$f")"; done; }
+computed >"$tmp/computed_before"
+commands() { grep "^$bin " "$tmp/out"; }  # the recipe lines make ran
+targets_of() { sed -n "s|^$1: ||p" "$R/plan.mk"; }
+all_targets=""
+for f in fig1 fig2 fig3 fig4 fig5; do
+  t=$(targets_of $f)
+  for want in "$R/$f.png" "$R/$f.pdf" "$R/$f/runs.json"; do
+    case " $t " in *" $want "*) ok ;; *) bad "targets: $want is not a target of $f: $t" ;; esac
+  done
+  all_targets="$all_targets $t"
+done
+for file in "$R"/fig[0-9]*.*; do  # every file the figures wrote beside the report is some figure's target
+  case " $all_targets " in *" $file "*) ok ;; *) bad "targets: $file is drawn but is no target" ;; esac
+done
+for f in fig1 fig2 fig3 fig4 fig5 report; do
+  if [ $f = report ]; then outs="$R/REPORT.md $R/summary.json" cmd="$bin report $R/plan.json"
+  else outs=$(targets_of $f) cmd="$bin figure $R/$f/plan.json"; fi
+  for out in $outs; do
+    rm -f "$out"
+    expect "remake_${f}_$(basename "$out")" 0 make_graph $f
+    [ -f "$out" ] && ok || bad "make $f did not bring back $(basename "$out")"
+    [ "$(commands)" = "$cmd" ] && ok || bad "make $f after deleting $(basename "$out") ran: $(commands)"
+  done
+done
+computed | cmp -s - "$tmp/computed_before" && ok || bad "remaking outputs redid a run, an analysis or an ensemble"
+expect all_up_to_date 0 make_graph -q all
+rev=$(cat "$R/figures.rev")
+[[ $rev =~ ^[0-9a-f]{64}$ ]] && ok || bad "figures.rev: not a SHA-256: $rev"
+# the same hash from the source tree (sorted relative paths and contents of figures/**/*.{cpp,hpp,gp,cmake})
+own_rev=$(cd "$src/../figures" && find . -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.gp' -o -name '*.cmake' \) |
+  sed 's|^\./||' | LC_ALL=C sort | while read -r f; do echo "$f $(sha256sum "$f" | cut -d' ' -f1)"; done | sha256sum | cut -d' ' -f1)
+[ "$rev" = "$own_rev" ] && ok || bad "figures.rev $rev is not the hash of figures/ ($own_rev; rebuild if figures/ changed since)"
+declare -A drawn
+for f in fig1 fig2 fig3 fig4 fig5; do drawn[$f]="$(mtime "$R/$f.png") $(mtime "$R/$f/runs.json")"; done
+echo "new drawing code" >"$R/figures.rev"
+expect new_drawing_code 0 make_graph all
+[ "$(commands | grep -c " figure ")" -eq 5 ] && [ "$(commands | grep -c " report ")" -eq 1 ] && [ "$(commands | wc -l)" -eq 6 ] && ok ||
+  bad "new drawing code: expected 5 figure commands and the report, ran: $(commands)"
+for f in fig1 fig2 fig3 fig4 fig5; do
+  read -r png_was json_was <<<"${drawn[$f]}"
+  [ "$(mtime "$R/$f.png")" != "$png_was" ] && [ "$(mtime "$R/$f/runs.json")" != "$json_was" ] && ok || bad "new drawing code: $f was not redrawn"
+done
+computed | cmp -s - "$tmp/computed_before" && ok || bad "new drawing code: a run, analysis or ensemble was redone"
+expect rev_replan 0 "$bin" plan "$exp" --preset tiny --results "$R"
+[ "$(cat "$R/figures.rev")" = "$rev" ] && ok || bad "re-plan: figures.rev is not the binary's revision again"
+t_rev=$(mtime "$R/figures.rev")
+expect rev_replan_again 0 "$bin" plan "$exp" --preset tiny --results "$R"
+[ "$(mtime "$R/figures.rev")" = "$t_rev" ] && ok || bad "re-plan: an unchanged figures.rev was rewritten"
+rm "$R/figures.rev"
+expect rev_back 0 make_graph "$R/figures.rev"
+[ "$(cat "$R/figures.rev")" = "$rev" ] && ok || bad "deleted figures.rev: make did not write the revision back"
+echo "every output a target: $(( ($(date +%s%N) - t3b) / 1000000 )) ms"
 
 # 4. a new height re-runs only that run; a drive change re-runs every run but keeps the shared pack
 sed -i 's/fill_heights = \["0.5R_s", "0.8R_s"\]/fill_heights = ["0.5R_s", "0.8R_s", "0.65R_s"]/' "$exp/presets/tiny.toml"
