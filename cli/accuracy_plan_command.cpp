@@ -91,7 +91,7 @@ int accuracy_plan_command(const PlanArgs& a) {
         std::sort(hs.begin(), hs.end());
         std::string list = "sweep.fill_heights=[";
         for (std::size_t i = 0; i < hs.size(); ++i) list += (i ? ", " : "") + exact(hs[i]);
-        spec::StudyInputs in{cell, layers, overrides, {}};
+        spec::StudyInputs in{cell, layers, overrides, {}, {}};
         in.overrides.push_back(list + "]");
         study = spec::plan_study(in);
       } catch (const spec::SpecError& e) {

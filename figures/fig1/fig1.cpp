@@ -68,8 +68,9 @@ void build_fig1(const FigureContext& ctx) {
     v.string("schematic", "");
   }
   char inset_title[96];
-  std::snprintf(inset_title, sizeof inset_title, "cell, H = %g R_s; blue: min.-dissip. band", inset_h);
+  std::snprintf(inset_title, sizeof inset_title, "the cell at H = %g R_s", inset_h);
   v.string("schematic_title", inset_title);
+  v.string("schematic_subtitle", "blue: the minimum-dissipation band");
   render(ctx, v, "Fig. 1: surface flow versus filling height");
 }
 

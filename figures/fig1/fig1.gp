@@ -1,5 +1,5 @@
 # Fig. 1: (a) omega_0/Omega and (b) R_c/R_s against H (figures/fig1/fig1.cpp sets the variables:
-# csv, theory_csv, xcol, xerr, x_label, H_star_line, theory, axis_title, schematic, schematic_title).
+# csv, theory_csv, xcol, xerr, x_label, H_star_line, theory, axis_title, schematic, schematic_title, schematic_subtitle).
 set multiplot
 set xrange [0:1.2]
 set autoscale y
@@ -13,7 +13,7 @@ set lmargin 10
 set rmargin 2
 # (a): the top row
 set origin 0.0, 0.50
-set size 0.74, 0.46
+set size 0.68, 0.46
 set ylabel 'ω_0 / Ω'
 set format x ''
 unset xlabel
@@ -25,11 +25,11 @@ plot @omega0, @amplitude
 
 # (b): the bottom row; its key in the right column
 set origin 0.0, 0.02
-set size 0.74, 0.48
+set size 0.68, 0.48
 set format x '%g'
 set xlabel x_label
 set ylabel 'R_c / R_s'
-set key at screen 0.745, screen 0.40 left top Left reverse font ',14' spacing 1.2
+set key at screen 0.685, screen 0.40 left top Left reverse font ',14' spacing 1.2
 set label 1 '(b)' at graph 0.02, graph 0.92 font ',20'
 unset label 2
 max_shear = pooled(csv, 18, series_point[1], 1.6, series_colour[1], 'R_c: max. shear rate (as the paper)')
@@ -44,8 +44,8 @@ if (theory) {
 
 # The schematic: top right, beside (a), where there is no data
 if (strlen(schematic) > 0) {
-  set origin 0.745, 0.60
-  set size 0.25, 0.30
+  set origin 0.70, 0.58
+  set size 0.28, 0.32
   unset arrow
   unset label
   unset xlabel
@@ -57,7 +57,7 @@ if (strlen(schematic) > 0) {
   set offsets 0, 0, 0, 0
   set xrange [0:600]
   set yrange [0:300]
-  set title schematic_title font ',13'
+  set title schematic_title."\n".schematic_subtitle font ',13'
   plot schematic binary filetype=png with rgbalpha notitle
 }
 unset multiplot

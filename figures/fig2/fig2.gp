@@ -9,7 +9,7 @@ set xlabel 'r / R_s'
 set ylabel 'ω / Ω'
 if (log_y) {
   set logscale y
-  set yrange [1e-4:*]
+  set yrange [1e-4 : * < 3]
   set format y '10^{%T}'
   set key bottom left
 } else {

@@ -50,6 +50,7 @@ void build_fig3(const FigureContext& ctx) {
   for (const auto& c : setting(ctx, "plot", "colours")) names.push_back(c.get<std::string>()), colours.push_back(colour_of(names.back()));
   const double min_grains = number_setting(ctx, "analysis", "min_grains");
   const bool fill_gaps = flag_setting(ctx, "analysis", "fill_gaps");
+  const double max_sem = number_setting(ctx, "analysis", "max_sem");
   const bool contours = flag_setting(ctx, "plot", "contours");
   // The maps' top: the highest bin holding data in any panel, and a bin more (above it only no data).
   double h_top = 0.0;
@@ -87,7 +88,9 @@ void build_fig3(const FigureContext& ctx) {
     m.levels = levels;
     m.colours = colours;
     m.contours = contours;
-    // Drawn: the mean over realisations where realisation 0 has at least min_grains grains per sample;
+    // Drawn: the mean over realisations where realisation 0 has at least min_grains grains per sample and
+    // the standard error over realisations is at most max_sem (the axis bins, omega = v/r of a few grains,
+    // are noise);
     // with fill_gaps, an empty bin between two drawn ones above and below (a layering gap: no grain
     // centre sits there, the grains around it span it) takes their mean.
     const std::size_t n_bins = pooled_field.mean.size(), n_h = n_bins / n_r;
@@ -95,7 +98,8 @@ void build_fig3(const FigureContext& ctx) {
     std::vector<int> filled(n_bins, 0);
     for (std::size_t i = 0; i < n_bins; ++i) {
       const double grains = i < run.data.count.size() ? run.data.count[i] : NAN;
-      if (std::isfinite(grains) && grains >= min_grains) drawn[i] = pooled_field.mean[i];
+      const double sem = pooled_field.sem[i];  // NaN with one realisation: no spread to judge
+      if (std::isfinite(grains) && grains >= min_grains && !(sem > max_sem)) drawn[i] = pooled_field.mean[i];
     }
     if (fill_gaps) {
       const std::vector<double> before = drawn;
@@ -142,7 +146,7 @@ void build_fig3(const FigureContext& ctx) {
   v.strings("key_text", key_text);
   v.strings("key_colour", key_colour);
   char sparse[96];
-  std::snprintf(sparse, sizeof sparse, "no data (fewer than %g grains)", min_grains);
+  std::snprintf(sparse, sizeof sparse, "no data (< %g grains, or s.e. > %g)", min_grains, max_sem);
   v.string("no_data_text", sparse);
   t.header.push_back("omega/Omega per (r, h) bin: mean over realisations, _sem its standard error, _n realisations with grains "
                      "there, _within the mean within-run error; grains: realisation 0's mean grains per bin per sample; band: index "
@@ -163,6 +167,9 @@ FigureUnit fig3_unit() {
   s.back().length = 7, s.back().ascending = true, s.back().min = 0.0, s.back().max = 1.0;
   s.push_back(setting_of("analysis", "fill_gaps", SettingKind::flag, "true", "false",
                "draw an empty bin between two drawn bins above and below (a layering gap) as their mean"));
+  s.push_back(setting_of("analysis", "max_sem", SettingKind::number, "0.25", "0.05",
+               "a bin whose standard error over realisations (in omega/Omega) exceeds this is drawn as no data"));
+  s.back().min = 0.0;
   s.push_back(setting_of("analysis", "min_grains", SettingKind::number, "0.5", "3",
                "a bin whose mean grain count per sample (realisation 0) is below this is drawn as no data"));
   s.back().min = 0.0;

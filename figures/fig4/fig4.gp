@@ -9,7 +9,7 @@ set xlabel 'h / R_s'
 set ylabel 'ω / Ω'
 set autoscale
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
-set key top right
+set key bottom left
 set title sprintf('(a) ω(h) on the axis, r < %g d', axis_radius)
 gauss(x, a, s) = a + (1 - a) * exp(-x**2 / (2 * s**2))
 if (fits) {
@@ -26,7 +26,7 @@ if (collapse) {
   set ylabel '(ω/Ω - a) / (1 - a)'
   set xrange [0:collapse_x_max]
   set yrange [-1 < * : * < 2]
-  set key top right
+  set key bottom left
   plot for [k = 0:n_runs - 1] csv using ($1 == k ? $12 : NaN):13:14 with yerrorbars pt series_point[k + 1] ps 1.1 \
          lc rgb series_colour[k + 1] title titles[k + 1], \
        exp(-x**2 / 2) with lines lw 2.5 lc rgb 'black' title 'exp(-x^2/2)'

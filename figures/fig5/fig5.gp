@@ -40,7 +40,7 @@ a_points = pooled(csv, 14, series_point[1], 1.2, series_colour[1], 'a (axial off
 omega0_points = pooled(csv, 18, 8, 1.2, series_colour[3], 'ω_0 (surface, Fig. 1)')
 if (H_star_n > 0) {
   set arrow 2 from H_star, graph 0 to H_star, graph 1 nohead dt 4 lw 1.5 lc rgb 'black'
-  set label 4 sprintf('H* = %.3f ± %.3f', H_star, H_star_err) at H_star, graph 0.16 left offset 0.5, 0 font ',13'
+  set label 4 sprintf('H* = %.3f ± %.3f', H_star, H_star_err) at H_star, graph 0.5 right offset -0.5, 0 font ',13'
   onset(x) = x < H_star ? 1 : exp(-(x - H_star) / lambda)
   plot @a_points, @omega0_points, onset(x) with lines lw 2 lc rgb 'black' title sprintf('fit min(1, e^{-(H - H*)/λ}), n = %d', H_star_n)
 } else {
