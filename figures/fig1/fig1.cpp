@@ -48,6 +48,7 @@ void build_fig1(const FigureContext& ctx) {
   v.string("csv", sim_csv.string());
   v.string("theory_csv", theory_csv.string());
   const bool measured = text_setting(ctx, "plot", "x") == "H_m/R_s";
+  v.number("x_max", height_axis_max(ctx));
   v.number("xcol", measured ? 2 : 1);
   v.number("xerr", measured ? 3 : 0);
   v.string("x_label", measured ? "H_m / R_s (measured free surface)" : "H / R_s (fill height asked)");

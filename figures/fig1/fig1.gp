@@ -1,7 +1,7 @@
 # Fig. 1: (a) omega_0/Omega and (b) R_c/R_s against H (figures/fig1/fig1.cpp sets the variables:
 # csv, theory_csv, xcol, xerr, x_label, H_star_line, theory, axis_title, schematic, schematic_title, schematic_subtitle).
 set multiplot
-set xrange [0:1.2]
+set xrange [0:x_max]    # x_max: 1.2, or above the tallest fill height (fig1.cpp)
 set autoscale y
 set offsets 0, 0, graph 0.06, graph 0.06
 set arrow 1 from H_star_line, graph 0 to H_star_line, graph 1 nohead dt 4 lw 1.5 lc rgb 'black'

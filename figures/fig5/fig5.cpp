@@ -65,6 +65,7 @@ void build_fig5(const FigureContext& ctx) {
   v.string("caption", caption_line(ctx, "error bars: standard error over realisations (x: one); H*: mean and s.e. of the realisations' fits"));
   v.string("csv", csv.string());
   const bool measured = text_setting(ctx, "plot", "x") == "H_m/R_s";
+  v.number("x_max", height_axis_max(ctx));
   v.number("xcol", measured ? 2 : 1);
   v.number("xerr", measured ? 3 : 0);
   v.string("x_label", measured ? "H_m / R_s (measured free surface)" : "H / R_s (fill height asked)");

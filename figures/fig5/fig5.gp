@@ -3,7 +3,7 @@
 # H_star_paper_err, H_star_band, H_star, H_star_err, lambda, H_star_n). CSV columns: 6 sigma, 10 W,
 # 14 a, 18 the erf amplitude (each mean, sem, n, within).
 set multiplot
-set xrange [0:1.2]
+set xrange [0:x_max]    # x_max: 1.2, or above the tallest fill height (fig5.cpp)
 set xlabel x_label
 set autoscale y
 set offsets 0, 0, graph 0.06, 0

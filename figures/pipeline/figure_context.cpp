@@ -76,6 +76,12 @@ std::string text_setting(const FigureContext& ctx, const std::string& section, c
   return setting(ctx, section, key).get<std::string>();
 }
 
+double height_axis_max(const FigureContext& ctx) {
+  double top = 1.2;
+  for (const auto& run : ctx.runs) top = std::max(top, std::ceil(10.0 * 1.05 * run.H_over_Rs) / 10.0);
+  return top;
+}
+
 std::string caption_line(const FigureContext& ctx, const std::string& extra) {
   char rs[32];
   std::snprintf(rs, sizeof rs, "%g", ctx.split_radius);

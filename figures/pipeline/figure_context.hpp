@@ -57,6 +57,9 @@ double number_setting(const FigureContext& ctx, const std::string& section, cons
 bool flag_setting(const FigureContext& ctx, const std::string& section, const std::string& key);
 std::string text_setting(const FigureContext& ctx, const std::string& section, const std::string& key);
 
+// The x range of a figure against H/R_s: 1.2 (the paper's), or past the tallest fill height (in tenths).
+double height_axis_max(const FigureContext& ctx);
+
 // The line every figure carries under its plots: the cell size against the paper's, the preset, the
 // realisations and what the error bars are.
 std::string caption_line(const FigureContext& ctx, const std::string& extra = "");

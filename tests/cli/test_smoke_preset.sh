@@ -56,7 +56,7 @@ p = sys.argv[1]; j = json.load(open(p)); j["numbers"]["R_c_over_Rs"]["mean"] += 
 PY
 if "$bin" regress "$tmp/smoke" "$ref" 2>"$tmp/err"; then echo "regress accepted a moved R_c"; exit 1; fi
 grep -q "FAIL fig1: R_c_over_Rs@H=0.20" "$tmp/err" || { cat "$tmp/err"; exit 1; }
-cp "$tmp/smoke/fig3.png" "$tmp/smoke/fig2.png"
+cp "$tmp/smoke/fig4.png" "$tmp/smoke/fig2.png"  # another picture of the same size (fig3 is taller)
 if "$bin" regress "$tmp/smoke" "$ref" 2>"$tmp/err"; then echo "regress accepted another picture"; exit 1; fi
 grep -q "FAIL fig2: " "$tmp/err" && [ -f "$tmp/smoke/fig2.diff.png" ] || { cat "$tmp/err"; exit 1; }
 echo "smoke preset: every run and figure manifest made in $(($(date +%s) - start)) s"
