@@ -44,7 +44,8 @@ std::string as_json(const toml::node& n) {
   if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
   if (n.is_string()) {
     std::string out = "\"";
-    for (const unsigned char c : *n.value<std::string>()) {
+    const std::string text = *n.value<std::string>();  // a copy: the optional is a temporary
+    for (const unsigned char c : text) {
       if (c == '"' || c == '\\') out += '\\', out += static_cast<char>(c);
       else if (c < 0x20) {
         char buf[8];
