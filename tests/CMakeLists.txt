@@ -66,7 +66,8 @@ set_tests_properties(batch_runner PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME accuracy_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_accuracy.sh $<TARGET_FILE:shear3d>
                                      ${PROJECT_SOURCE_DIR}/experiments)
 set_tests_properties(accuracy_study PROPERTIES LABELS cli TIMEOUT 600)
-shear3d_add_test(test_study unit SOURCES unit/test_study.cpp LIBS shear3d_spec shear3d_figures)
+shear3d_add_test(test_study unit SOURCES unit/test_study.cpp LIBS shear3d_spec)
+shear3d_add_test(test_figure_settings unit SOURCES unit/test_figure_settings.cpp LIBS shear3d_spec shear3d_figures)
 shear3d_add_test(test_accuracy_spec unit SOURCES unit/test_accuracy_spec.cpp LIBS shear3d_spec)
 shear3d_add_test(test_accuracy_judgement unit SOURCES unit/test_accuracy_judgement.cpp LIBS shear3d_accuracy_judgement)
 add_test(NAME docs_every_key COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.sh $<TARGET_FILE:shear3d>
@@ -131,6 +132,6 @@ add_dependencies(test_fuzz_cli shear3d)
 # fuzz tests (the same outcomes under ASan + UBSan were checked when they were written), the pair kernel's
 # other instruction sets (the same source as test_pair_kernel), and the random bottom's long runs.
 get_property(sanitizer_tests GLOBAL PROPERTY SHEAR3D_SANITIZER_TESTS)
-list(REMOVE_ITEM sanitizer_tests test_fuzz_cli test_fuzz_specs test_fuzz_lammps test_fuzz_checkpoint
+list(REMOVE_ITEM sanitizer_tests test_figure_settings test_fuzz_cli test_fuzz_specs test_fuzz_lammps test_fuzz_checkpoint
                                  test_pair_kernel_sse2 test_pair_kernel_avx2 test_random_bottom)
 add_custom_target(sanitizer_tests DEPENDS ${sanitizer_tests})

@@ -2,8 +2,6 @@
 // never touch a run's identity, and that the layers (sweep, preset, --set) merge as documented.
 #include <gtest/gtest.h>
 
-#include "pipeline/registry.hpp"
-
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -22,21 +20,33 @@ using spec::SettingKind;
 using spec::SpecError;
 
 // A made-up figure's settings, one of each kind (the real ones are the figures' own: figures/figN/).
+FigureSetting spec_setting(std::string section, std::string key, SettingKind kind, std::string def, std::string alt, std::string doc) {
+  FigureSetting f;
+  f.section = std::move(section), f.key = std::move(key), f.kind = kind;
+  f.default_json = std::move(def), f.alternative_json = std::move(alt), f.doc = std::move(doc);
+  return f;
+}
+
 spec::FigureSettingTable test_settings() {
   std::vector<FigureSetting> s;
-  s.push_back(app::figures::setting_of("plot", "log_y", SettingKind::flag, "true", "false", "log axis"));
-  s.push_back(app::figures::setting_of("plot", "line", SettingKind::number, "0.6", "0.7", "R_s"));
+  s.push_back(spec_setting("plot", "log_y", SettingKind::flag, "true", "false", "log axis"));
+  s.push_back(spec_setting("plot", "line", SettingKind::number, "0.6", "0.7", "R_s"));
   s.back().min = 0.0, s.back().max = 2.0;
-  s.push_back(app::figures::setting_of("plot", "colours", SettingKind::texts, "[\"white\", \"blue\"]", "[\"blue\", \"white\"]", "two colours"));
+  s.push_back(spec_setting("plot", "colours", SettingKind::texts, "[\"white\", \"blue\"]", "[\"blue\", \"white\"]", "two colours"));
   s.back().length = 2, s.back().choices = {"white", "blue", "#rrggbb"};
-  s.push_back(app::figures::setting_of("plot", "x", SettingKind::text, "\"H\"", "\"H_m\"", "axis"));
+  s.push_back(spec_setting("plot", "x", SettingKind::text, "\"H\"", "\"H_m\"", "axis"));
   s.back().choices = {"H", "H_m"};
-  s.push_back(app::figures::setting_of("analysis", "bands", SettingKind::numbers, "[0, 0.5, 1]", "[0, 0.2, 1]", "edges"));
+  s.push_back(spec_setting("analysis", "bands", SettingKind::numbers, "[0, 0.5, 1]", "[0, 0.2, 1]", "edges"));
   s.back().length = 3, s.back().ascending = true, s.back().min = 0.0, s.back().max = 1.0;
-  s.push_back(app::figures::setting_of("analysis", "h_over_H", SettingKind::number_lists, "[[0.5]]", "[[0.2, 0.4]]", "per panel"));
+  s.push_back(spec_setting("analysis", "h_over_H", SettingKind::number_lists, "[[0.5]]", "[[0.2, 0.4]]", "per panel"));
   s.back().min = 0.0, s.back().max = 1.0;
-  s.push_back(app::figures::setting_of("paper", "sigma", SettingKind::number, "0.18", "0.2", "R_s"));
-  return {{"fig2", s}, {"fig9", s}};
+  s.push_back(spec_setting("paper", "sigma", SettingKind::number, "0.18", "0.2", "R_s"));
+  // fig1's, as the study tests' specs use them
+  std::vector<FigureSetting> fig1;
+  fig1.push_back(spec_setting("plot", "x", SettingKind::text, "\"H_m/R_s\"", "\"H/R_s\"", "axis"));
+  fig1.back().choices = {"H_m/R_s", "H/R_s"};
+  fig1.push_back(spec_setting("plot", "inset_H", SettingKind::number, "0.4", "0.8", "R_s"));
+  return {{"fig1", fig1}, {"fig2", s}, {"fig9", s}};
 }
 
 spec::FigureSpec parse_figure_spec(const std::string& text, const std::string& name, double rs) {
@@ -118,27 +128,6 @@ TEST(FigureSpec, SettingsAreCheckedLocatedAndResolvedWithDefaults) {
   }
 }
 
-// Every figure's declared settings: the default and the alternative (what tests/cli/test_figure_settings.sh
-// sets to see the drawing change) are valid values of their own declaration, and differ.
-TEST(FigureSpec, EveryDeclaredSettingsDefaultAndAlternativeAreValidAndDiffer) {
-  const auto table = app::figures::figure_setting_table();
-  ASSERT_EQ(table.size(), 5u);
-  for (const auto& [figure, settings] : table)
-    for (const auto& k : settings) {
-      EXPECT_NE(k.default_json, k.alternative_json) << figure << " " << k.key;
-      for (const std::string* value : {&k.default_json, &k.alternative_json}) {
-        const std::string text = kTitle + "[runs]\nfill_heights = \"sweep\"\n[" + k.section + "]\n" + k.key + " = " + *value + "\n";
-        try {
-          const auto f = spec::parse_figure_spec(text, figure + ".toml", 10.0, table);
-          const std::string& json = k.section == "analysis" ? f.analysis_json : k.section == "plot" ? f.plot_json : f.paper_json;
-          EXPECT_NE(json.find("\"" + k.key + "\": "), std::string::npos) << json;
-        } catch (const SpecError& e) {
-          ADD_FAILURE() << figure << " " << k.section << "." << k.key << " = " << *value << ": " << e.what();
-        }
-      }
-    }
-}
-
 TEST(FigureSpec, PicksTheNearestHeightOfTheSweepForEachRequestedOne) {
   const std::vector<double> sweep = {2.0, 4.0, 6.5, 9.0, 11.0};
   spec::FigureSpec f;
@@ -177,7 +166,7 @@ class StudyTest : public ::testing::Test {
     in.cell_spec = (dir / "cell.toml").string();
     for (const auto& l : layers) in.layers.push_back((dir / l).string());
     in.figure_specs = {(dir / "fig1.toml").string(), (dir / "fig2.toml").string()};
-    in.figure_settings = app::figures::figure_setting_table();
+    in.figure_settings = test_settings();
     return in;
   }
 };
