@@ -47,11 +47,7 @@ void build_fig1(const FigureContext& ctx) {
   v.string("caption", caption_line(ctx, "error bars: standard error over realisations (x: one realisation)"));
   v.string("csv", sim_csv.string());
   v.string("theory_csv", theory_csv.string());
-  const bool measured = text_setting(ctx, "plot", "x") == "H_m/R_s";
-  v.number("x_max", height_axis_max(ctx));
-  v.number("xcol", measured ? 2 : 1);
-  v.number("xerr", measured ? 3 : 0);
-  v.string("x_label", measured ? "H_m / R_s (measured free surface)" : "H / R_s (fill height asked)");
+  height_axis_variables(ctx, v);
   v.number("H_star_line", number_setting(ctx, "plot", "H_star_line"));
   v.number("theory", flag_setting(ctx, "plot", "theory") ? 1 : 0);
   char axis[64];

@@ -64,11 +64,7 @@ void build_fig5(const FigureContext& ctx) {
   GnuplotVariables v;
   v.string("caption", caption_line(ctx, "error bars: standard error over realisations (x: one); H*: mean and s.e. of the realisations' fits"));
   v.string("csv", csv.string());
-  const bool measured = text_setting(ctx, "plot", "x") == "H_m/R_s";
-  v.number("x_max", height_axis_max(ctx));
-  v.number("xcol", measured ? 2 : 1);
-  v.number("xerr", measured ? 3 : 0);
-  v.string("x_label", measured ? "H_m / R_s (measured free surface)" : "H / R_s (fill height asked)");
+  height_axis_variables(ctx, v);
   const bool sqrt2 = text_setting(ctx, "plot", "radial_width") == "W/sqrt2";
   v.number("W_scale", sqrt2 ? 1.0 / std::sqrt(2.0) : 1.0);
   v.string("W_title", sqrt2 ? "radial W/√2 (surface erf)" : "radial W (surface erf)");

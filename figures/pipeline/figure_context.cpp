@@ -76,6 +76,14 @@ std::string text_setting(const FigureContext& ctx, const std::string& section, c
   return setting(ctx, section, key).get<std::string>();
 }
 
+void height_axis_variables(const FigureContext& ctx, GnuplotVariables& v) {
+  const bool measured = text_setting(ctx, "plot", "x") == "H_m/R_s";
+  v.number("x_max", height_axis_max(ctx));
+  v.number("xcol", measured ? 2 : 1);  // add_height_columns: 1 the asked H, 2 and 3 H_m and its error
+  v.number("xerr", measured ? 3 : 0);
+  v.string("x_label", measured ? "H_m / R_s (measured free surface)" : "H / R_s (fill height asked)");
+}
+
 double height_axis_max(const FigureContext& ctx) {
   double top = 1.2;
   for (const auto& run : ctx.runs) top = std::max(top, std::ceil(10.0 * 1.05 * run.H_over_Rs) / 10.0);
@@ -89,18 +97,6 @@ std::string caption_line(const FigureContext& ctx, const std::string& extra) {
          " heights x " + std::to_string(ctx.realisations) + " realisations; " + (extra.empty() ? "error bars: standard error over realisations" : extra);
 }
 
-void GnuplotVariables::number(const std::string& name, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  text += name + " = " + (std::isfinite(v) ? std::string(buf) : std::string("NaN")) + "\n";
-}
-
-void GnuplotVariables::string(const std::string& name, const std::string& v) {
-  std::string q = "'";
-  for (const char c : v) q += c == '\'' ? std::string("''") : std::string(1, c);
-  text += name + " = " + q + "'\n";
-}
-
 namespace {
 std::string quoted(const std::string& v) {
   std::string q = "'";
@@ -108,6 +104,14 @@ std::string quoted(const std::string& v) {
   return q + "'";
 }
 }  // namespace
+
+void GnuplotVariables::number(const std::string& name, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  text += name + " = " + (std::isfinite(v) ? std::string(buf) : std::string("NaN")) + "\n";
+}
+
+void GnuplotVariables::string(const std::string& name, const std::string& v) { text += name + " = " + quoted(v) + "\n"; }
 
 void GnuplotVariables::strings(const std::string& name, const std::vector<std::string>& v) {
   text += "array " + name + "[" + std::to_string(std::max<std::size_t>(v.size(), 1)) + "] = [";
@@ -176,18 +180,6 @@ std::vector<double> height_row(const FigureRun& run) {
   std::vector<double> row{run.H_over_Rs};
   push_pooled(row, pooled(run, "H_measured_over_Rs"));
   return row;
-}
-
-std::string pooled_plot(const std::string& csv, int c, const std::string& point, const std::string& colour, const std::string& title) {
-  const std::string mean = std::to_string(c), sem = std::to_string(c + 1), n = std::to_string(c + 2);
-  return "'" + csv + "' using 2:(column(" + n + ") >= 2 ? column(" + mean + ") : NaN):3:" + sem + " with xyerrorbars " + point +
-         " " + colour + " title '" + title + "', \\\n     '" + csv + "' using 2:(column(" + n + ") == 1 ? column(" + mean +
-         ") : NaN) with points pt 2 ps 1.2 " + colour + " notitle";
-}
-
-std::string error_bar_note(const FigureContext& ctx, bool crosses) {
-  return "error bars: standard error over " + std::to_string(ctx.realisations) + " realisations" +
-         (crosses ? "; x: a single realisation" : "");
 }
 
 }  // namespace dem::app::figures

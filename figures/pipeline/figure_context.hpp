@@ -60,6 +60,10 @@ std::string text_setting(const FigureContext& ctx, const std::string& section, c
 // The x range of a figure against H/R_s: 1.2 (the paper's), or past the tallest fill height (in tenths).
 double height_axis_max(const FigureContext& ctx);
 
+// The x axis of a figure against H (its plot.x: "H_m/R_s" or "H/R_s"): x_max, xcol, xerr, x_label.
+struct GnuplotVariables;
+void height_axis_variables(const FigureContext& ctx, GnuplotVariables& v);
+
 // The line every figure carries under its plots: the cell size against the paper's, the preset, the
 // realisations and what the error bars are.
 std::string caption_line(const FigureContext& ctx, const std::string& extra = "");
@@ -94,13 +98,4 @@ void add_pooled_columns(plot::Table& table, const std::string& name);
 void add_height_columns(plot::Table& table);
 std::vector<double> height_row(const FigureRun& run);
 void push_pooled(std::vector<double>& row, const Pooled& p);
-// gnuplot plot clauses for a pooled quantity whose mean, sem and n are the CSV columns c, c + 1, c + 2,
-// against the measured free surface H_m whose mean and sem are columns 2 and 3 (add_height_columns):
-// the points with n >= 2 with their standard errors (and H_m's) as error bars, and those only one realisation has
-// as a cross of the same colour without a bar (there is no spread to show).
-std::string pooled_plot(const std::string& csv, int c, const std::string& point, const std::string& colour, const std::string& title);
-// "error bars: standard error over n realisations" for keys and captions; `crosses`: the figure draws
-// single-realisation numbers as crosses (pooled_plot), and the note says so.
-std::string error_bar_note(const FigureContext& ctx, bool crosses);
-
 }  // namespace dem::app::figures
