@@ -187,7 +187,7 @@ int run_command(const RunArgs& a) {
   meta.finished_utc = utc_now();
   if (a.domain) meta.command_line += fmt::format("  [{} MPI processes]", a.domain->ranks());
   // The final state first: run.h5 is what marks the run done.
-  scene::CellCheckpoint final_state{"final", std::move(result.final_state), result.packing, result.settle, 0, 0, {}};
+  scene::CellCheckpoint final_state{"final", std::move(result.final_state), result.packing, result.settle, 0, 0, {}, {}, 0};
   io::write_cell_checkpoint(state_path, final_state, spec.run_id);
   io::write_run_file(run_path, result, meta);
   std::filesystem::remove(checkpoint_path);  // the run is complete: nothing left to resume

@@ -20,6 +20,7 @@ add_library(shear3d_physics STATIC
   measure/blocking.cpp
   measure/height_profile.cpp
   measure/omega_field.cpp
+  measure/observables.cpp
   scene/bottom_layer.cpp
   scene/cell_bottom.cpp
   scene/layer_clearance.cpp
@@ -54,6 +55,7 @@ add_library(shear3d_files STATIC
   io/packing_attributes.cpp
   io/run_file_reader.cpp
   io/checkpoint_grains.cpp
+  io/observables_file.cpp
 )
 target_include_directories(shear3d_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shear3d_files PRIVATE hdf5::hdf5)

@@ -14,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/packing_attributes.hpp"
 #include "io/h5_file.hpp"
+#include "io/observables_file.hpp"
 #include "walls/wall_set.hpp"
 
 namespace dem::io {
@@ -49,16 +50,7 @@ constexpr std::int64_t kMaxSteps = std::int64_t{1} << 53;
 
 // A dataset's extent, refused before it is read if it holds more values than the file has room for
 // (a checkpoint is stored uncompressed: a larger extent is a damaged or forged header, not data).
-std::vector<std::size_t> checked_dims(const H5File& f, const std::string& path) {
-  const auto dims = f.dims(path);
-  std::error_code ec;
-  const auto bytes = std::filesystem::file_size(f.path(), ec);
-  double values = 1.0;
-  for (const std::size_t d : dims) values *= static_cast<double>(d);
-  if (!ec && values * 8.0 > static_cast<double>(bytes))
-    bad(f, "dataset '" + path + "' claims " + std::to_string(values) + " values, more than the file's " + std::to_string(bytes) + " bytes hold");
-  return dims;
-}
+std::vector<std::size_t> checked_dims(const H5File& f, const std::string& path) { return f.dims_within_file(path); }
 
 std::vector<Vec3> get_vec3(const H5File& f, const std::string& path) {
   std::vector<Vec3> out;
@@ -416,6 +408,8 @@ void write_cell_checkpoint(const std::filesystem::path& path, const scene::CellC
     f.set_attribute("/field", "height_samples", static_cast<std::int64_t>(k.field.heights.samples));
     put_doubles(f, "/field/height_volume", k.field.heights.volume);
     put_doubles(f, "/field/height_centres", k.field.heights.centres);
+    f.set_attribute("/protocol", "drive_start_step", static_cast<std::int64_t>(k.drive_start_step));
+    if (k.observables.every > 0) write_observables(f, k.observables);
     f.close();
   }
   out.commit();
@@ -460,6 +454,10 @@ scene::CellCheckpoint read_cell_checkpoint(const std::filesystem::path& path, st
       k.field.heights.volume = get_finite_doubles(f, "/field/height_volume");
       k.field.heights.centres = get_finite_doubles(f, "/field/height_centres");
     }
+    // Absent in checkpoints of an older shear3d: the resumed run records its series from there on.
+    if (f.has_attribute("/protocol", "drive_start_step"))
+      k.drive_start_step = get_count(f, "/protocol", "drive_start_step", 0, k.sim.step);
+    if (has_observables(f)) k.observables = read_observables(f);
     return k;
   });
 }

@@ -402,6 +402,18 @@ void H5File::set_attribute(const std::string& object, const std::string& name, s
 
 // --- reading ---
 
+std::vector<std::size_t> H5File::dims_within_file(const std::string& path) const {
+  const auto d = dims(path);
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path_, ec);
+  double values = 1.0;
+  for (const std::size_t n : d) values *= static_cast<double>(n);
+  if (!ec && values * 8.0 > static_cast<double>(bytes))
+    throw std::runtime_error(path_.string() + ": dataset " + quoted(path) + " claims " + std::to_string(values) +
+                             " values, more than the file's " + std::to_string(bytes) + " bytes hold");
+  return d;
+}
+
 std::vector<std::size_t> H5File::dims(const std::string& path) const {
   Hid ds = make(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose, path_, "open dataset " + quoted(path));
   Hid space = make(H5Dget_space(ds.get()), H5Sclose, path_, "get dataspace of " + quoted(path));

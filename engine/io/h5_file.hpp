@@ -84,6 +84,9 @@ class H5File {
 
   // --- reading ---
   std::vector<std::size_t> dims(const std::string& path) const;  // of a dataset
+  // The same, refused (std::runtime_error) if the extent holds more 8-byte values than the file has bytes:
+  // for datasets stored uncompressed, a larger extent is a damaged or forged header, not data.
+  std::vector<std::size_t> dims_within_file(const std::string& path) const;
   H5Array<double> read_doubles(const std::string& path) const;
   H5Array<std::int64_t> read_int64s(const std::string& path) const;
   std::string read_string(const std::string& path) const;  // scalar string dataset (fixed or variable)

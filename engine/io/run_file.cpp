@@ -9,6 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/packing_attributes.hpp"
 #include "io/h5_file.hpp"
+#include "io/observables_file.hpp"
 
 namespace dem::io {
 
@@ -64,10 +65,11 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "axis_radius", c.axis_radius);
   f("", "snapshot_interval", c.snapshot_interval);
   f("", "energy_budget", c.energy_budget);
+  f("", "observables_interval", c.observables_interval);
   f("", "seed", c.seed);
 }
 // A new CellConfig field changes its size: add it to visit_config, then update this number.
-static_assert(sizeof(CellConfig) == 440, "CellConfig changed: record the new field in visit_config");
+static_assert(sizeof(CellConfig) == 448, "CellConfig changed: record the new field in visit_config");
 
 std::string config_json(const CellConfig& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -247,6 +249,11 @@ void write_contents(H5File& f, const scene::CellRunResult& r, const RunMetadata&
   f.set_attribute("/drive", "torque_err_fixed", o.drive_torque_err_fixed);
   f.set_attribute("/drive", "torque_tau_int", o.drive_torque_tau_int);
   f.set_attribute("/drive", "torque_plateau", o.drive_torque_plateau);
+
+  if (r.observables.every > 0) {  // H5MD's /observables, so H5MD tools read the series
+    write_h5md_root(f, "shear3d", meta.code_revision);
+    write_observables(f, r.observables);
+  }
 
   f.create_group("/measurement");
   f.set_attribute("/measurement", "samples", static_cast<std::int64_t>(o.samples));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "measure/height_profile_result.hpp"
+#include "measure/observable_series.hpp"
 #include "scene/packing_stats.hpp"
 #include "scene/target_outcome.hpp"
 
@@ -52,6 +53,7 @@ struct RunFileData {
   std::int64_t processes = 1;     // absent before it was recorded: 1
   double settle_wall_s = NAN, settle_cpu_s = NAN;  // /settle: the pack's (or settling's) cost, if recorded
   scene::TargetOutcome target;  // /target, if the run averaged to a target (observable empty otherwise)
+  measure::ObservableSeries observables;  // /observables (no columns: not recorded)
 };
 
 // Throws std::runtime_error if the file is not a shear3d run file of this version (a format 1 file: "written

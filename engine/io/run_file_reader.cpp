@@ -1,6 +1,7 @@
 #include <stdexcept>
 
 #include "io/h5_file.hpp"
+#include "io/observables_file.hpp"
 #include "io/packing_attributes.hpp"
 #include "io/run_file_data.hpp"
 
@@ -110,6 +111,7 @@ RunFileData read_run_file(const std::filesystem::path& path) {
   d.samples = static_cast<long>(f.read_attribute_int64("/measurement", "samples"));
   d.blocks = static_cast<long>(f.read_attribute_int64("/measurement", "blocks"));
   d.sample_interval = f.read_attribute_double("/measurement", "sample_interval");
+  if (has_observables(f)) d.observables = read_observables(f);
   return d;
 }
 

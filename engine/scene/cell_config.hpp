@@ -58,6 +58,7 @@ struct CellConfig {
   // output
   double snapshot_interval = 0.0;           // tau between H5MD snapshots; 0: none
   bool energy_budget = false;               // keep the driven stages' energy budget (sim/energy_budget.hpp)
+  double observables_interval = 0.5;        // tau between samples of the time series (measure/observables.hpp); 0: none
   std::uint64_t seed = 1;
 
   long steps(double time) const;            // time / dt, rounded

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "scene/cell_bottom.hpp"
+#include "measure/observables.hpp"
 #include "scene/insertion.hpp"
 
 namespace dem::scene {
@@ -149,6 +150,20 @@ void run_until(Simulation& sim, long end, const CheckpointHooks& hooks, const st
   }
 }
 
+// What the time series sample: the averaged field's surface layer and axis, and rings at 0.5, 1 and 1.2 R_s
+// (inside the split, at it, and outside it) 1 d wide either side.
+measure::ObservableGeometry observable_geometry(const CellConfig& c, const PackingStats& packing) {
+  const measure::OmegaGrid grid = omega_grid(c, packing);
+  measure::ObservableGeometry g;
+  g.surface_height = grid.surface_height;
+  g.surface_depth = grid.surface_depth;
+  g.axis_radius = grid.axis_radius;
+  g.z_bottom = grid.z_bottom;
+  g.surface_radii = {0.5 * c.split_radius, c.split_radius, 1.2 * c.split_radius};
+  g.surface_window = 1.0;
+  return g;
+}
+
 }  // namespace
 
 CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const SnapshotFn& snapshot,
@@ -169,13 +184,14 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
 
   // Start, or pick up a checkpoint.
   std::optional<Simulation> sim;
-  long transient_end = 0, average_end = 0;
+  long transient_end = 0, average_end = 0, drive_start = 0;
   if (hooks.resume) {
     const CellCheckpoint& r = *hooks.resume;
     out.packing = r.packing;
     out.settle = r.settle;
     transient_end = r.transient_end_step;
     average_end = r.average_end_step;
+    drive_start = r.drive_start_step;
     sim.emplace(r.sim, simulation_params(c));
     if (domain) sim->distribute(*domain);
     out.resumed_from_step = sim->step();
@@ -186,6 +202,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     const bool settled_here = !start || start->settle;
     out.stages.push_back({"build+settle", settled_here ? c.steps(out.settle.time) : 0, seconds_since(t_build), 0.0});
     out.packing = packing_stats(sim->collect(), c.outer_radius, 0.0);
+    drive_start = sim->step();
     sim->start_drive(c.omega);
     if (c.energy_budget) sim->enable_energy_budget();  // from the first driven step
     // The averaging starts on a sampling boundary: observers fire on global step numbers.
@@ -196,9 +213,14 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
   out.effects = sim->forces().describe() + (c.omega != 0.0 ? ", rotating bottom" : "");
   // The sampling interval as stepped (a whole number of steps), for the correlation times.
   measure::OmegaField field(omega_grid(c, out.packing), samples_per_block, static_cast<double>(sample_every) * c.dt);
+  // The time series of both driven stages, sampled on global step numbers like the field.
+  const long observe_every = c.observables_interval > 0.0 ? std::max(1L, c.steps(c.observables_interval)) : 0;
+  measure::ObservableRecorder recorder(observable_geometry(c, out.packing), observe_every, c.energy_budget);
+  // A checkpoint of an older shear3d holds no series: this one then starts at the resumed step.
+  if (hooks.resume && !hooks.resume->observables.columns.empty()) recorder.restore(hooks.resume->observables);
   auto state = [&](const char* stage) {
     return [&, stage] {
-      CellCheckpoint k{stage, sim->capture(), out.packing, out.settle, transient_end, average_end, {}};
+      CellCheckpoint k{stage, sim->capture(), out.packing, out.settle, transient_end, average_end, {}, recorder.series(), drive_start};
       if (std::string(stage) == "average") k.field = field.state();
       return k;
     };
@@ -209,6 +231,7 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     const long from = sim->step();
     StageProgress hook(progress, name, from, std::max(0L, end - from));
     if (progress) sim->add_observer(&hook, kProgressEvery);
+    if (observe_every > 0) sim->add_observer(&recorder, observe_every);
     const auto t0 = Clock::now();
     run_until(*sim, end, hooks, state(name));
     sim->clear_observers();
@@ -261,6 +284,10 @@ CellRunResult run_cell(const CellConfig& c, const ProgressFn& progress, const Sn
     out.target.averaged_time = static_cast<double>(average_end - transient_end) * c.dt;
     out.target.extra_wall_s = seconds_since(t_target);
   }
+  out.observables = recorder.series();
+  out.observables.drive_start_time = static_cast<double>(drive_start) * c.dt;
+  out.observables.average_start_time = static_cast<double>(transient_end) * c.dt;
+  out.observables.average_end_time = static_cast<double>(average_end) * c.dt;
   out.neighbor_builds = sim->neighbor_builds();
   out.final_state = sim->capture();
   if (const EnergyBudget* e = sim->energy_budget()) out.energy = *e;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "measure/observable_series.hpp"
 #include "measure/omega_field.hpp"
 #include "scene/cell_config.hpp"
 #include "scene/packing.hpp"
@@ -39,6 +40,7 @@ struct CellRunResult {
   SimulationState final_state;       // the grains at the end (a later run may start from them)
   TargetOutcome target;              // averaging to a target, if the config asks for it
   std::optional<EnergyBudget> energy; // the driven stages' energy budget, if the config keeps one
+  measure::ObservableSeries observables;  // the driven stages' time series (no samples: output.observables_interval = 0)
 };
 
 // Called as stages progress: (stage name, steps done in stage, steps in stage, simulation).
@@ -56,6 +58,8 @@ struct CellCheckpoint {
   long transient_end_step = 0;    // global step numbers at which the stages end
   long average_end_step = 0;
   measure::OmegaField::State field;  // the averages so far (stage "average")
+  measure::ObservableSeries observables;  // the time series so far
+  long drive_start_step = 0;      // the disk started turning (the series' origin)
 };
 
 struct CheckpointHooks {

@@ -54,6 +54,7 @@ void check_consistency(const Values& v, const Applied& applied, const std::strin
       {"protocol.sample_interval", c.sample_interval, c.sample_interval, ""},
       {"protocol.checkpoint_interval", c.checkpoint_interval, c.checkpoint_interval, ""},
       {"output.snapshot_interval", c.snapshot_interval, c.snapshot_interval, ""},
+      {"output.observables_interval", c.observables_interval, c.observables_interval, ""},
       {"integration.dt", c.dt, 2.0, " (settling lasts at least 2 tau)"}};
   for (const Time& t : times)
     if (!(t.stepped / c.dt <= kMaxSteps)) {

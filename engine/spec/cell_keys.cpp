@@ -141,6 +141,11 @@ const std::vector<KeyDef>& keys() {
     R("output", "snapshot_interval", "tau", "H5MD particle snapshots every (0: none)",
       [](Values& v) -> double& { return v.cell.snapshot_interval; }, 0.0, kInf, false);
     t.back().affects = kNeither;
+    R("output", "observables_interval", "tau",
+      "time series of the driven stages every (run.h5 /observables: kinetic energy, contacts, overlaps, coordination, "
+      "disk torque, omega_0 and the surface omega at 0.5, 1 and 1.2 R_s; the steady-state check; 0: none)",
+      [](Values& v) -> double& { return v.cell.observables_interval; }, 0.0, kInf, false);
+    t.back().affects = kNeither;  // measured from the trajectory, never changing it (tested)
     t.push_back({"output", "energy_budget", Kind::boolean, "-",
                  "keep the energy budget of the driven stages (drive work, damping, sliding, kinetic, gravity, "
                  "elastic; run.h5 /energy): the same trajectory, bit for bit, on the one-contact force path "

@@ -28,7 +28,7 @@ for f in sources('engine'):
 # 2. figures/ reaches only these engine headers, and through them no simulator header
 allowed_engine = {'io/run_file_data.hpp', 'io/checkpoint_grains.hpp', 'io/text_file.hpp', 'io/atomic_file.hpp',
                   'spec/figure_spec.hpp', 'scene/packing_stats.hpp', 'scene/target_outcome.hpp',
-                  'measure/height_profile_result.hpp'}
+                  'measure/height_profile_result.hpp', 'measure/observable_series.hpp'}
 def engine_allowed(inc):
     return inc in allowed_engine or inc.startswith('core/')
 for f in sources('figures'):

@@ -341,7 +341,7 @@ class FuzzCheckpoint : public ::testing::Test {
     const fs::path dir = scratch_->path();
     io::write_cell_checkpoint(dir / "transient.h5", *transient, "seed");
     io::write_cell_checkpoint(dir / "average.h5", *average, "seed");
-    const scene::CellCheckpoint final_state{"final", r.final_state, r.packing, r.settle, 0, 0, {}};
+    const scene::CellCheckpoint final_state{"final", r.final_state, r.packing, r.settle, 0, 0, {}, {}, 0};
     io::write_cell_checkpoint(dir / "state.h5", final_state, "seed");
     io::write_checkpoint(dir / "simulation.h5", r.final_state, "seed");
     seeds_ = new std::vector<Seed>;

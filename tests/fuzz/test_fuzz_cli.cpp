@@ -120,7 +120,7 @@ TEST(FuzzCli, MutatedCheckpointsExitWithBadInput) {
   c.blocks = 2;
   const scene::CellRunResult r = scene::run_cell(c);
   const fs::path seed = scratch.path() / "state.h5";
-  io::write_cell_checkpoint(seed, {"final", r.final_state, r.packing, r.settle, 0, 0, {}}, "seed");
+  io::write_cell_checkpoint(seed, {"final", r.final_state, r.packing, r.settle, 0, 0, {}, {}, 0}, "seed");
   const std::string bytes = slurp(seed);
   const std::vector<std::string> spec_args = {
       "--quiet", "--set", "geometry.split_radius=4", "--set", "geometry.fill_height=2.0", "--set", "integration.dt=5e-4",
