@@ -22,6 +22,7 @@
 #include "core/revision.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/field_xdmf.hpp"
 #include "io/lammps_data.hpp"
 #include "io/run_file.hpp"
 #include "io/snapshot_writer.hpp"
@@ -85,6 +86,7 @@ int run_command(const RunArgs& a) {
   const auto failure_path = dir / "run.failed.txt";
   const auto checkpoint_path = dir / "checkpoint.h5";
   const auto state_path = dir / "state.h5";
+  const auto final_path = dir / "final.h5";  // the final state for ParaView (H5MD + XDMF), one frame
   // Temp files of a process that was killed while writing are litter: the files they were to replace
   // are either absent or complete.
   if (a.writes())
@@ -120,6 +122,9 @@ int run_command(const RunArgs& a) {
     std::filesystem::remove(failure_path);
     std::filesystem::remove(dir / "snapshots.h5");
     std::filesystem::remove(io::H5mdSnapshotWriter::xdmf_path(dir / "snapshots.h5"));
+    std::filesystem::remove(final_path);
+    std::filesystem::remove(io::H5mdSnapshotWriter::xdmf_path(final_path));
+    std::filesystem::remove(io::field_xdmf_path(run_path));
   }
 
   io::RunMetadata meta;
@@ -189,7 +194,13 @@ int run_command(const RunArgs& a) {
   // The final state first: run.h5 is what marks the run done.
   scene::CellCheckpoint final_state{"final", std::move(result.final_state), result.packing, result.settle, 0, 0, {}};
   io::write_cell_checkpoint(state_path, final_state, spec.run_id);
+  {
+    io::H5mdSnapshotWriter final_frame(final_path, final_state.sim.particles, "shear3d", code_revision());
+    final_frame.append(final_state.sim.particles, final_state.sim.step, final_state.sim.step * spec.config.dt);
+    final_frame.close();
+  }
   io::write_run_file(run_path, result, meta);
+  io::write_field_xdmf(run_path);  // after run.h5: it never points at a missing file
   std::filesystem::remove(checkpoint_path);  // the run is complete: nothing left to resume
 
   const auto& pk = result.packing;
@@ -199,6 +210,8 @@ int run_command(const RunArgs& a) {
   for (const auto& s : result.stages)
     fmt::print("  {:<13} {:>9} steps {:8.1f} s  {:.3g} particle-steps/s\n", s.name, s.steps, s.wall_s, s.particle_steps_per_s);
   fmt::print("wrote {}  (wall {:.1f} s)\n", run_path.string(), result.wall_s);
+  fmt::print("wrote {}, {} and {} (open in ParaView with the XDMF Reader)\n", final_path.string(),
+             io::H5mdSnapshotWriter::xdmf_path(final_path).string(), io::field_xdmf_path(run_path).string());
   if (snapshots) fmt::print("wrote {} and {}\n", snapshots->path().string(), io::H5mdSnapshotWriter::xdmf_path(snapshots->path()).string());
   if (!result.target.observable.empty()) {
     const auto& t = result.target;

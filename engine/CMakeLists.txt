@@ -54,6 +54,8 @@ add_library(shear3d_files STATIC
   io/packing_attributes.cpp
   io/run_file_reader.cpp
   io/checkpoint_grains.cpp
+  io/grain_frame.cpp
+  io/field_xdmf.cpp
 )
 target_include_directories(shear3d_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shear3d_files PRIVATE hdf5::hdf5)

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(LibXml2 REQUIRED)  # tests/unit/test_io_xdmf_sidecars.cpp parses the XDMF sidecars
 include(GoogleTest)
 
 # shear3d_add_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its cases
@@ -36,7 +37,7 @@ shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp
 
 # The I/O layer, one concept a file (file primitives; run files; their raw layout; checkpoints; H5MD snapshots).
 shear3d_add_test(test_io io SOURCES unit/test_io.cpp unit/test_io_run_file.cpp unit/test_io_run_file_layout.cpp unit/test_io_checkpoint.cpp
-                                    unit/test_io_snapshots.cpp LIBS shear3d_io hdf5::hdf5)
+                                    unit/test_io_snapshots.cpp unit/test_io_xdmf_sidecars.cpp LIBS shear3d_io hdf5::hdf5 LibXml2::LibXml2)
 shear3d_add_test(test_lammps_data io SOURCES unit/test_lammps_data.cpp LIBS shear3d_io)
 shear3d_add_test(test_omega_binning unit SOURCES unit/test_omega_binning.cpp)
 shear3d_add_test(test_blocking unit SOURCES unit/test_blocking.cpp)

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <exception>
 #include <fstream>
 #include <iostream>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+
+#include "io/xml_text.hpp"
 
 namespace dem::io {
 
@@ -21,27 +22,6 @@ const std::array<std::string, 3> kElements{"position", "velocity", "angular_velo
 // Rows per chunk at most: keeps a chunk (rows x 3 doubles = 768 KiB) inside HDF5's default 1 MiB chunk
 // cache, so large frames still compress chunk by chunk.
 constexpr std::size_t kMaxChunkRows = 32768;
-
-// Shortest decimal that reads back as the same double.
-std::string number(double v) {
-  std::array<char, 32> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), res.ptr);
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Frame t of value[T][N][3] as an N x 3 array.
 void hyperslab(std::ostream& o, const std::string& file, const std::string& dataset, long t, long frames,
@@ -180,7 +160,7 @@ void H5mdSnapshotWriter::write_xdmf() const {
   const std::string in = "          ";
   for (long t = 0; t < frames; ++t) {
     o << "      <Grid Name=\"frame " << t << "\" GridType=\"Uniform\">\n"
-      << "        <Time Value=\"" << number(times_[static_cast<std::size_t>(t)]) << "\"/>\n"
+      << "        <Time Value=\"" << xml_number(times_[static_cast<std::size_t>(t)]) << "\"/>\n"
       << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
       << "        <Geometry GeometryType=\"XYZ\">\n";
     hyperslab(o, file, kAll + "/position/value", t, frames, n, in);
