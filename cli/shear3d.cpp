@@ -9,6 +9,7 @@
 //   shear3d summary RESULTS/plan.json --since T          runs done / reused / failed after a batch
 //   shear3d analyze DIR/run.h5                           omega_0, R_c, W, a, sigma as JSON
 //   shear3d pool RESULTS/plan.json LABEL                 a fill height's realisations pooled (ensemble/LABEL.json)
+//   shear3d view DIR [--out PNG]                         the final state drawn (grains coloured by omega/Omega, cut open)
 //   shear3d export-lammps STATE.h5 --out FILE.data      a packing for LAMMPS (read_data, atom_style sphere)
 //   shear3d bench SPEC [--steps N] [--set ...]          throughput of the driven cell; last line JSON
 //   shear3d check SPEC [--set ...]                      validate and print the resolved scene
@@ -28,6 +29,7 @@
 #include "cli/batch.hpp"
 #include "pipeline/registry.hpp"
 #include "cli/commands.hpp"
+#include "cli/view_command.hpp"
 #include "core/error.hpp"
 #include "mpi/mpi_session.hpp"
 #include "spec/cell_spec.hpp"
@@ -130,6 +132,12 @@ int main(int argc, char** argv) {
   std::string analyze_out;
   analyze_cmd->add_option("--out", analyze_out, "write the JSON to this file (atomically) instead of stdout");
 
+  app::ViewArgs view;
+  auto* view_cmd = cli.add_subcommand("view", "the final state as a picture: grains by omega/Omega, the cell cut open at the axis");
+  view_cmd->add_option("run", view.run, "a run directory, or its final.h5 / state.h5")->required();
+  view_cmd->add_option("--out", view.out, "the PNG (default RUN/view.png)");
+  view_cmd->add_option("--width", view.width, "pixels (default 1600)");
+  view_cmd->add_option("--height", view.height, "pixels (default 1000)");
   std::string export_in, export_out;
   auto* export_cmd = cli.add_subcommand("export-lammps", "a pack / state.h5 / checkpoint as a LAMMPS data file (atom_style sphere)");
   export_cmd->add_option("state", export_in, "PACK.h5, DIR/state.h5 or DIR/checkpoint.h5")->required()->check(CLI::ExistingFile);
@@ -235,6 +243,7 @@ int main(int argc, char** argv) {
     if (*regress_cmd) return app::regress_command(regress_results, regress_reference);
     if (*reference_cmd) return app::make_reference_command(reference_seeds, reference_out);
     if (*analyze_cmd) return app::analyze_command(analyze_file, analyze_out);
+    if (*view_cmd) return app::view_command(view);
     if (*export_cmd) return app::export_lammps_command(export_in, export_out);
     if (*bottom_cmd) return app::bottom_command(bottom);
     if (*import_cmd) return app::import_lammps_command(import_lammps);

@@ -74,6 +74,10 @@ shear3d_add_test(test_accuracy_judgement unit SOURCES unit/test_accuracy_judgeme
 add_test(NAME docs_every_key COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.sh $<TARGET_FILE:shear3d>
                                      ${PROJECT_SOURCE_DIR}/experiments/README.md)
 set_tests_properties(docs_every_key PROPERTIES LABELS cli)
+# A run you can look at: final.h5 / run.h5 XDMF sidecars and `shear3d view`'s picture of the tiny cell.
+add_test(NAME view_final_state COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_view.sh $<TARGET_FILE:shear3d>
+         ${PROJECT_SOURCE_DIR}/experiments/cell.toml)
+set_tests_properties(view_final_state PROPERTIES LABELS cli TIMEOUT 300)
 # The folders' dependencies: engine/ knows nothing of figures/ or cli/; figures/ never reaches the simulator.
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS unit)
