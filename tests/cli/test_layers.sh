@@ -26,7 +26,7 @@ for f in sources('engine'):
         if top == 'cli' or (top in figure_roots and not os.path.exists(os.path.join(root, 'engine', inc))):
             failures.append(f'{os.path.relpath(f, root)} includes "{inc}" (figures/ or cli/)')
 # 2. figures/ reaches only these engine headers, and through them no simulator header
-allowed_engine = {'io/run_file_data.hpp', 'io/checkpoint_grains.hpp', 'io/text_file.hpp', 'io/atomic_file.hpp',
+allowed_engine = {'io/run_file_data.hpp', 'io/checkpoint_grains.hpp', 'io/grain_frame.hpp', 'io/text_file.hpp', 'io/atomic_file.hpp',
                   'spec/figure_spec.hpp', 'scene/packing_stats.hpp', 'scene/target_outcome.hpp',
                   'measure/height_profile_result.hpp'}
 def engine_allowed(inc):
