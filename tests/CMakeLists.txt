@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(LibXml2 REQUIRED)  # tests/unit/test_io_xdmf_sidecars.cpp parses the XDMF sidecars
 include(GoogleTest)
 
 # shear3d_add_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its cases
@@ -36,7 +37,7 @@ shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp
 
 # The I/O layer, one concept a file (file primitives; run files; their raw layout; checkpoints; H5MD snapshots).
 shear3d_add_test(test_io io SOURCES unit/test_io.cpp unit/test_io_run_file.cpp unit/test_io_run_file_layout.cpp unit/test_io_checkpoint.cpp
-                                    unit/test_io_snapshots.cpp LIBS shear3d_io hdf5::hdf5)
+                                    unit/test_io_snapshots.cpp unit/test_io_xdmf_sidecars.cpp LIBS shear3d_io hdf5::hdf5 LibXml2::LibXml2)
 shear3d_add_test(test_lammps_data io SOURCES unit/test_lammps_data.cpp LIBS shear3d_io)
 shear3d_add_test(test_omega_binning unit SOURCES unit/test_omega_binning.cpp)
 shear3d_add_test(test_blocking unit SOURCES unit/test_blocking.cpp)
@@ -73,6 +74,10 @@ shear3d_add_test(test_accuracy_judgement unit SOURCES unit/test_accuracy_judgeme
 add_test(NAME docs_every_key COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.sh $<TARGET_FILE:shear3d>
                                      ${PROJECT_SOURCE_DIR}/experiments/README.md)
 set_tests_properties(docs_every_key PROPERTIES LABELS cli)
+# A run you can look at: final.h5 / run.h5 XDMF sidecars and `shear3d view`'s picture of the tiny cell.
+add_test(NAME view_final_state COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_view.sh $<TARGET_FILE:shear3d>
+         ${PROJECT_SOURCE_DIR}/experiments/cell.toml)
+set_tests_properties(view_final_state PROPERTIES LABELS cli TIMEOUT 300)
 # The folders' dependencies: engine/ knows nothing of figures/ or cli/; figures/ never reaches the simulator.
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS unit)
