@@ -8,7 +8,7 @@ target_include_directories(shear3d_accuracy_judgement PUBLIC ${PROJECT_SOURCE_DI
 target_link_libraries(shear3d_accuracy_judgement PRIVATE fmt::fmt)
 target_compile_options(shear3d_accuracy_judgement PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(shear3d shear3d.cpp commands.cpp progress.cpp start_state.cpp cost_estimate.cpp bottom_command.cpp
+add_executable(shear3d run_log.cpp shear3d.cpp commands.cpp progress.cpp start_state.cpp cost_estimate.cpp bottom_command.cpp
                        import_lammps_command.cpp plan_command.cpp plan_rules.cpp accuracy_plan_command.cpp accuracy_command.cpp
                        accuracy/rows.cpp accuracy/results.cpp accuracy/knob_verdicts.cpp accuracy/names.cpp
                        accuracy/markdown.cpp accuracy/plot.cpp target_command.cpp figure_command.cpp summary_command.cpp

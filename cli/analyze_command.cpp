@@ -21,6 +21,10 @@
 //                blocking found no plateau), sample_interval}: integrated autocorrelation times in tau,
 //                var(mean) = 2 tau_int var / T (white noise: sample_interval / 2)
 //   target {observable, target, reached, met, averaged_time}   runs averaged to a target error only
+//   steady_state {verdict ("steady", "not steady", "untested"), steady, test, line, series {omega_0, drive_torque:
+//                {tested, samples, window (tau), mean, slope (per tau), slope_err, t, drift (slope x window),
+//                flagged} or {tested: false, reason}}}: the trend test of analysis/steady_state.hpp on run.h5's
+//                /observables over the averaging window
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
@@ -29,6 +33,8 @@
 
 #include "analysis/ensemble.hpp"
 #include "analysis/profile_fits.hpp"
+#include "analysis/steady_state.hpp"
+#include "steady/steady_plot.hpp"
 #include "cli/commands.hpp"
 #include "pipeline/figure_numbers.hpp"
 #include "pipeline/json_numbers.hpp"
@@ -147,6 +153,46 @@ nlohmann::json correlation(const io::RunFileData& d) {
           {"sample_interval", d.sample_interval}};
 }
 
+// The steady-state check (analysis/steady_state.hpp) on omega_0(t) and the disk torque over the averaging
+// window.
+analysis::SteadyVerdict steady_state(const io::RunFileData& d) {
+  const auto& s = d.observables;
+  std::vector<analysis::TrendTest> tests;
+  for (const char* name : {"omega_0", "drive_torque"}) {
+    const measure::ObservableColumn* c = s.find(name);
+    if (!c || !std::isfinite(s.average_start_time) || !std::isfinite(s.average_end_time)) {
+      analysis::TrendTest t;
+      t.name = name;
+      t.reason = "no time series in the run file (output.observables_interval = 0, or written before they were recorded)";
+      tests.push_back(t);
+      continue;
+    }
+    // omega_0's blocks are ratios of sums (weighted by the moment sum m r^2), as the field's omega_0 is.
+    const measure::ObservableColumn* w = std::string(name) == "omega_0" ? s.find("omega_0_moment") : nullptr;
+    tests.push_back(analysis::trend_test(name, s.time, c->values, s.average_start_time, s.average_end_time,
+                                         w ? w->values : std::vector<double>{}));
+  }
+  return analysis::steady_verdict(std::move(tests));
+}
+
+nlohmann::json steady_json(const analysis::SteadyVerdict& v) {
+  nlohmann::json j;
+  j["verdict"] = v.verdict;
+  j["steady"] = v.verdict == "steady";
+  j["test"] = fmt::format("OLS trend of {} block means over the averaging window, flagged when |t| > {} (t({}), two-sided p = 0.001)",
+                          analysis::kSteadyBlocks, analysis::kSteadyTCritical, analysis::kSteadyBlocks - 2);
+  for (const auto& t : v.tests) {
+    nlohmann::json s = {{"tested", t.tested}, {"samples", t.samples}, {"window", t.window}};
+    if (t.tested)
+      s.update({{"mean", t.mean}, {"slope", t.slope}, {"slope_err", t.slope_err}, {"t", t.t}, {"drift", t.drift}, {"flagged", t.flagged}});
+    else
+      s["reason"] = t.reason;
+    j["series"][t.name] = s;
+  }
+  j["line"] = v.line();
+  return j;
+}
+
 }  // namespace
 
 const std::vector<FigureNumber>& figure_numbers() {
@@ -200,14 +246,24 @@ nlohmann::json analyse_run_file(const std::string& run_file) {
   out.update(fit_profiles(d, c, d.surface.omega_err, d.axial.omega_err));
   out["fixed_block_errors"] = fit_errors(fit_profiles(d, c, d.surface.omega_err_fixed, d.axial.omega_err_fixed));
   out["correlation"] = correlation(d);
+  out["steady_state"] = steady_json(steady_state(d));
   if (!d.target.observable.empty())
     out["target"] = {{"observable", d.target.observable}, {"target", d.target.target}, {"reached", finite_or_null(d.target.reached)},
                      {"met", d.target.met}, {"averaged_time", d.target.averaged_time}};
   return out;
 }
 
-int analyze_command(const std::string& run_file, const std::string& out_file) {
+int analyze_command(const std::string& run_file, const std::string& out_file, const std::string& steady_plot) {
   const nlohmann::json out = analyse_run_file(run_file);
+  // The one-line verdict on stderr: stdout may be the JSON itself.
+  fmt::print(stderr, "{}: steady state: {}\n", run_file, out["steady_state"]["line"].get<std::string>());
+  if (!steady_plot.empty()) {
+    const io::RunFileData d = io::read_run_file(run_file);
+    const auto cfg = nlohmann::json::parse(d.config_json);
+    steady::SteadyPlotInput in{&d, cfg.at("omega").get<double>(), cfg.at("split_radius").get<double>(),
+                               cfg.at("fill_height").get<double>(), steady_state(d), run_file};
+    steady::draw_steady_plot(in, steady_plot);
+  }
   if (out_file.empty()) fmt::print("{}\n", out.dump(2));
   else io::write_text_atomically(out_file, out.dump(2) + "\n");
   return static_cast<int>(ExitCode::ok);

@@ -17,6 +17,7 @@
 #include "cli/cost_estimate.hpp"
 #include "pipeline/figure_numbers.hpp"
 #include "cli/progress.hpp"
+#include "cli/run_log.hpp"
 #include "cli/start_state.hpp"
 #include "core/error.hpp"
 #include "core/revision.hpp"
@@ -138,6 +139,8 @@ int run_command(const RunArgs& a) {
   meta.processes = a.domain ? a.domain->ranks() : 1;
 
   meta.initial = resume ? "resumed from " + checkpoint_path.string() : start.description;
+  RunLog log{dir / "run.log", {}};
+  if (a.writes()) log.start(spec.run_id, meta.code_revision, meta.command_line, meta.started_utc, meta.initial, meta.spec_path, spec.text);
   std::unique_ptr<io::H5mdSnapshotWriter> snapshots;
   scene::SnapshotFn snapshot = [&](const Simulation& sim) {
     if (!a.writes()) return;
@@ -179,11 +182,13 @@ int run_command(const RunArgs& a) {
     progress.finish();
     if (snapshots) snapshots->close();  // keep the frames leading up to the failure
     if (a.writes()) io::write_text_atomically(failure_path, std::string(e.what()) + "\n");
+    if (a.writes()) log.fail(std::string("stability guard: ") + e.what(), utc_now());
     throw;
   } catch (const std::exception& e) {  // any other failure is recorded too, so a batch summary can say so
     progress.finish();
     // Distributed, it may have struck one process only: that one records it (the job is then ended).
     io::write_text_atomically(failure_path, std::string(e.what()) + "\n");
+    if (a.writes()) log.fail(e.what(), utc_now());
     throw;
   }
   progress.finish();
@@ -202,6 +207,8 @@ int run_command(const RunArgs& a) {
   io::write_run_file(run_path, result, meta);
   io::write_field_xdmf(run_path);  // after run.h5: it never points at a missing file
   std::filesystem::remove(checkpoint_path);  // the run is complete: nothing left to resume
+  const std::string steady = analyse_run_file(run_path.string())["steady_state"]["line"].get<std::string>();
+  log.finish(result, meta.finished_utc, steady);
 
   const auto& pk = result.packing;
   fmt::print("grains: {} mobile + {} frozen; packing fraction {:.3f}; surface height H_s = {:.2f} d ({:.3f} R_s)\n",
@@ -209,7 +216,8 @@ int run_command(const RunArgs& a) {
   fmt::print("effects: {}\nstarted from: {}\n", result.effects, meta.initial);
   for (const auto& s : result.stages)
     fmt::print("  {:<13} {:>9} steps {:8.1f} s  {:.3g} particle-steps/s\n", s.name, s.steps, s.wall_s, s.particle_steps_per_s);
-  fmt::print("wrote {}  (wall {:.1f} s)\n", run_path.string(), result.wall_s);
+  fmt::print("steady state: {}\n", steady);
+  fmt::print("wrote {} and {}  (wall {:.1f} s)\n", run_path.string(), log.path.string(), result.wall_s);
   fmt::print("wrote {}, {} and {} (open in ParaView with the XDMF Reader)\n", final_path.string(),
              io::H5mdSnapshotWriter::xdmf_path(final_path).string(), io::field_xdmf_path(run_path).string());
   if (snapshots) fmt::print("wrote {} and {}\n", snapshots->path().string(), io::H5mdSnapshotWriter::xdmf_path(snapshots->path()).string());

@@ -64,7 +64,7 @@ struct HardArgs {
 };
 int hard_command(const HardArgs& args);  // exit 0 if every case passed, 1 if one failed
 // A run's figure numbers as JSON, to stdout or (atomically) to out_file.
-int analyze_command(const std::string& run_file, const std::string& out_file = "");
+int analyze_command(const std::string& run_file, const std::string& out_file = "", const std::string& steady_plot = "");
 // A pack, a run's state.h5 or a checkpoint as a LAMMPS data file (atom_style sphere).
 int export_lammps_command(const std::string& state_file, const std::string& out);
 

@@ -131,6 +131,9 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("run", analyze_file, "DIR/run.h5")->required()->check(CLI::ExistingFile);
   std::string analyze_out;
   analyze_cmd->add_option("--out", analyze_out, "write the JSON to this file (atomically) instead of stdout");
+  std::string analyze_steady;
+  analyze_cmd->add_option("--steady-plot", analyze_steady,
+                          "also draw the time series with the steady-state check to this PNG (steady.csv, steady.gp beside it)");
 
   app::ViewArgs view;
   auto* view_cmd = cli.add_subcommand("view", "the final state as a picture: grains by omega/Omega, the cell cut open at the axis");
@@ -242,7 +245,7 @@ int main(int argc, char** argv) {
     if (*pool_cmd) return app::pool_command(pool_plan, pool_label);
     if (*regress_cmd) return app::regress_command(regress_results, regress_reference);
     if (*reference_cmd) return app::make_reference_command(reference_seeds, reference_out);
-    if (*analyze_cmd) return app::analyze_command(analyze_file, analyze_out);
+    if (*analyze_cmd) return app::analyze_command(analyze_file, analyze_out, analyze_steady);
     if (*view_cmd) return app::view_command(view);
     if (*export_cmd) return app::export_lammps_command(export_in, export_out);
     if (*bottom_cmd) return app::bottom_command(bottom);

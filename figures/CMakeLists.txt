@@ -5,7 +5,8 @@
 # Analysis: the fits and reductions of the figures. Numerics only (Eigen); no files, no specs.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(shear3d_analysis STATIC analysis/least_squares.cpp analysis/profile_fits.cpp analysis/shear_band_theory.cpp
-                                     analysis/ensemble.cpp analysis/onset_fit.cpp analysis/line_fit.cpp analysis/pareto.cpp)
+                                     analysis/ensemble.cpp analysis/onset_fit.cpp analysis/line_fit.cpp analysis/pareto.cpp
+                                     analysis/steady_state.cpp)
 target_include_directories(shear3d_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shear3d_analysis PRIVATE Eigen3::Eigen)
 target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)
@@ -30,7 +31,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.cpp
           -P ${CMAKE_CURRENT_SOURCE_DIR}/plot/embed_scripts.cmake
   DEPENDS ${SHEAR3D_GNUPLOT_SCRIPTS} ${CMAKE_CURRENT_SOURCE_DIR}/plot/embed_scripts.cmake)
-add_library(shear3d_plot STATIC plot/table.cpp plot/gnuplot.cpp plot/png_text.cpp plot/pdf_info.cpp
+add_library(shear3d_plot STATIC plot/table.cpp plot/gnuplot.cpp plot/gnuplot_variables.cpp plot/png_text.cpp plot/pdf_info.cpp
                                 ${CMAKE_CURRENT_BINARY_DIR}/generated/gnuplot_scripts.cpp)
 target_include_directories(shear3d_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shear3d_plot PUBLIC shear3d_files PRIVATE PNG::PNG PkgConfig::QPDF)
@@ -40,7 +41,7 @@ target_compile_options(shear3d_plot PRIVATE -Wall -Wextra -Wpedantic)
 add_library(shear3d_figures STATIC
   pipeline/figure_context.cpp pipeline/registry.cpp pipeline/pooled_onset.cpp
   fig1/fig1.cpp fig2/fig2.cpp fig3/fig3.cpp fig4/fig4.cpp fig5/fig5.cpp
-  report/claims_report.cpp regression/regression.cpp view/state_view.cpp)
+  report/claims_report.cpp regression/regression.cpp view/state_view.cpp steady/steady_plot.cpp)
 target_include_directories(shear3d_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shear3d_figures PUBLIC shear3d_analysis shear3d_render shear3d_plot shear3d_files shear3d_revision
                                               nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

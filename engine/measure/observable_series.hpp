@@ -30,7 +30,8 @@ struct ObservableName {
 inline constexpr ObservableName kObservableNames[] = {
     {"ke_translational", "m g d", false}, {"ke_rotational", "m g d", false}, {"contacts", "1", false},
     {"overlap_mean", "d", false},         {"overlap_max", "d", false},       {"coordination", "1", false},
-    {"drive_torque", "m g d", false},     {"omega_0", "sqrt(g/d)", false},   {"surface_omega", "sqrt(g/d)", false},
+    {"drive_torque", "m g d", false},     {"omega_0", "sqrt(g/d)", false},   {"omega_0_moment", "m d^2", false},
+    {"surface_omega", "sqrt(g/d)", false},
     {"energy_drive_work", "m g d", true}, {"energy_damping", "m g d", true}, {"energy_sliding", "m g d", true},
     {"energy_stiffness", "m g d", true},  {"energy_residual", "m g d", true}};
 

@@ -102,7 +102,8 @@ std::vector<double> sample_observables(const ParticleStore& p, const ObservableG
                              c.overlap_max,
                              ratio_or_nan(2.0 * c.mobile_mobile + c.mobile_frozen, mobile),
                              torque,
-                             ratio_or_nan(lz0, mr20)};
+                             ratio_or_nan(lz0, mr20),
+                             mr20};
   for (std::size_t k = 0; k < lz.size(); ++k) out.push_back(ratio_or_nan(lz[k], mr2[k]));
   if (energy) {
     out.insert(out.end(), {energy->drive_work, energy->damping, energy->sliding, energy->stiffness, energy->residual()});

@@ -9,6 +9,9 @@
 //                                     while it resists the drive; the convention of measure/omega_field.hpp)
 //   omega_0                           sum m (r x v)_z / sum m r^2 over the surface-layer grains with
 //                                     r < axis_radius: omega_0 of the paper's Fig. 1, sqrt(g/d)
+//   omega_0_moment                    that sum m r^2, m d^2: a grain close to the axis makes one sample's
+//                                     ratio huge, so averages over samples weight each by it (the ratio of
+//                                     sums, as the averaged field's omega_0 is)
 //   surface_omega [k]                 the same in the surface layer within +-window of each radius r_k
 //   energy_* (energy budget runs)     the budget's running terms (sim/energy_budget.hpp), m g d
 // The surface layer is that of the averaged field: h > surface_height - surface_depth. A bin only on-axis

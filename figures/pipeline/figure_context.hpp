@@ -3,6 +3,8 @@
 // and final state), where its outputs go, and its provenance (preset, run ids, code revision).
 #pragma once
 
+#include "plot/gnuplot_variables.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -13,6 +15,8 @@
 #include "plot/table.hpp"
 
 namespace dem::app::figures {
+
+using plot::GnuplotVariables;
 
 // One fill height of the figure.
 struct FigureRun {
@@ -61,21 +65,12 @@ std::string text_setting(const FigureContext& ctx, const std::string& section, c
 double height_axis_max(const FigureContext& ctx);
 
 // The x axis of a figure against H (its plot.x: "H_m/R_s" or "H/R_s"): x_max, xcol, xerr, x_label.
-struct GnuplotVariables;
 void height_axis_variables(const FigureContext& ctx, GnuplotVariables& v);
 
 // The line every figure carries under its plots: the cell size against the paper's, the preset, the
 // realisations and what the error bars are.
 std::string caption_line(const FigureContext& ctx, const std::string& extra = "");
 
-// gnuplot variable definitions: name = value (numbers exact, strings quoted).
-struct GnuplotVariables {
-  std::string text;
-  void number(const std::string& name, double v);
-  void string(const std::string& name, const std::string& v);
-  void strings(const std::string& name, const std::vector<std::string>& v);  // array name[n] (1-based)
-  void numbers(const std::string& name, const std::vector<double>& v);       // array name[n]
-};
 
 FigureContext load_figure(const std::filesystem::path& figure_plan);
 
