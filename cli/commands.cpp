@@ -64,7 +64,7 @@ scene::ProgressFn progress_fn(Progress& progress) {
   return [&progress](const std::string& stage, long done, long total, const Simulation& sim) {
     // The energy is a sum over all processes: every process computes it, whichever prints.
     const std::string note = stage == "settle" ? fmt::format("KE/grain {:.2e} m g d", sim.kinetic_energy_per_mobile()) : "";
-    progress.update(stage, done, total, sim.total_grains(), note);
+    progress.update(stage, done, total, sim.total_grains(), sim.time(), note);
   };
 }
 
@@ -113,6 +113,8 @@ int run_command(const RunArgs& a) {
   if (resume && a.writes()) fmt::print(stderr, "resuming from {} at step {} ({})\n", checkpoint_path.string(), resume->sim.step, resume->stage);
   // The start is read (and checked) before anything of an earlier result is removed: bad input loses nothing.
   Progress progress(a.quiet || !a.writes(), 30.0, a.label);
+  const scene::CellConfig& cc = spec.config;
+  progress.set_plan({{"settle", cc.steps(cc.settle_max_time)}, {"transient", cc.steps(cc.transient_time)}, {"average", cc.steps(cc.average_time)}});
   const std::filesystem::path packs = a.packs_dir.empty() ? dir.parent_path() / "packs" : std::filesystem::path(a.packs_dir);
   // A resumed run needs no start: its checkpoint holds the grains.
   const RunStart start = resume ? RunStart{{}, "checkpoint"} : load_start(spec, packs, progress_fn(progress), a.domain);

@@ -64,9 +64,12 @@ std::string run_rule(const std::string& run_dir, const std::string& pack_path, b
                      run_dir, sh(label));
 }
 
-// The analysis is milliseconds: redone whenever the binary changes, never re-simulated for it.
+// The analysis is milliseconds: redone whenever the binary changes, never re-simulated for it. It also
+// draws the run's time series with its steady-state check (steady.png).
 std::string analysis_rule(const std::string& run_dir) {
-  return fmt::format("{0}/analysis.json: {0}/run.h5 $(SHEAR3D)\n\t$(SHEAR3D) analyze {0}/run.h5 --out $@\n\n", run_dir);
+  return fmt::format("{0}/analysis.json {0}/steady.png &: {0}/run.h5 $(SHEAR3D)\n\t$(SHEAR3D) analyze {0}/run.h5 --out {0}/analysis.json "
+                     "--steady-plot {0}/steady.png\n\n",
+                     run_dir);
 }
 
 std::string pool_rule(const std::string& ensemble_file, const std::string& plan_json, const std::vector<std::string>& run_dirs,

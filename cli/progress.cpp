@@ -26,7 +26,7 @@ Progress::Progress(bool quiet, double plain_every_s, std::string label)
       plain_every_s_(isatty(fileno(stderr)) != 0 && parallel_make() ? std::min(plain_every_s, 10.0) : plain_every_s), start_(Clock::now()),
       last_print_(start_), stage_start_(start_) {}
 
-void Progress::update(const std::string& stage, long done, long total, std::size_t grains, const std::string& note) {
+void Progress::update(const std::string& stage, long done, long total, std::size_t grains, double sim_time, const std::string& note) {
   if (quiet_) return;
   const auto now = Clock::now();
   const bool new_stage = stage != stage_;
@@ -47,10 +47,21 @@ void Progress::update(const std::string& stage, long done, long total, std::size
   // At a stage's first line nothing has been timed yet: say so rather than print a rate of 0.
   const bool timed = done > stage_first_step_ && stage_s > 0;
   const std::string rate_text = timed ? fmt::format("{:.3g} particle-steps/s", rate) : "rate pending";
-  const std::string eta_text = timed ? fmt::format("stage ETA {:.0f} s", eta) : "stage ETA pending";
+  // The whole run: this stage's remaining steps and every later stage's, at this stage's rate (settling's
+  // steps are its longest, so while it lasts the run's ETA is an upper bound).
+  long later = 0;
+  bool after = false, planned = false;
+  for (const auto& [name, steps] : plan_) {
+    if (after) later += steps;
+    if (name == stage) after = planned = true;
+  }
+  std::string eta_text = timed ? fmt::format("stage ETA {:.0f} s", eta) : "stage ETA pending";
+  if (planned && timed)
+    eta_text += fmt::format(", run ETA {}{:.0f} s", stage == "settle" ? "<= " : "", (total - done + later) / steps_per_s);
+  const std::string time_text = std::isfinite(sim_time) ? fmt::format("  t = {:.1f} tau", sim_time) : "";
   const std::string line = (label_.empty() ? "" : "[" + label_ + "] ") +
-                           fmt::format("{:<10} {:5.1f}%  {}/{} steps  {}  elapsed {:.0f} s  {}", stage, 100.0 * frac, done,
-                                       total, rate_text, elapsed, eta_text) +
+                           fmt::format("{:<10} {:5.1f}%  {}/{} steps{}  {}  elapsed {:.0f} s  {}", stage, 100.0 * frac, done,
+                                       total, time_text, rate_text, elapsed, eta_text) +
                            (note.empty() ? "" : "  " + note);
   if (tty_) std::fprintf(stderr, "\r\033[2K%s", line.c_str());
   else std::fprintf(stderr, "%s\n", line.c_str());

@@ -27,8 +27,16 @@ double value(const measure::ObservableSeries& s, const char* name, std::size_t r
 
 void draw_steady_plot(const SteadyPlotInput& in, const fs::path& png) {
   const measure::ObservableSeries& s = in.run->observables;
-  if (s.samples() == 0 || !std::isfinite(s.drive_start_time))
-    throw std::runtime_error(in.source + ": no time series to draw (run.h5 has no /observables)");
+  fs::path script = png;
+  script.replace_extension(".gp");
+  if (s.samples() == 0 || !std::isfinite(s.drive_start_time)) {  // said in the picture, so every run has one
+    plot::GnuplotVariables v;
+    v.string("message", in.source + ": no time series recorded (output.observables_interval = 0, or a run of an older shear3d)");
+    io::run_gnuplot(script, v.text + "unset border; unset tics; unset key\nset label 1 message at screen 0.5, screen 0.5 center\n"
+                                     "plot [0:1] [0:1] NaN notitle\n",
+                    {{"pngcairo size 1500,300 font 'DejaVu Sans,14'", png}});
+    return;
+  }
   const double t0 = s.drive_start_time;
   const double mobile = static_cast<double>(in.run->packing.mobile);
 
@@ -44,9 +52,8 @@ void draw_steady_plot(const SteadyPlotInput& in, const fs::path& png) {
            value(s, "surface_omega", k, 1) / in.omega, value(s, "surface_omega", k, 2) / in.omega, value(s, "drive_torque", k),
            value(s, "ke_translational", k) / mobile, value(s, "ke_rotational", k) / mobile, value(s, "coordination", k),
            value(s, "contacts", k), value(s, "overlap_mean", k), value(s, "overlap_max", k)});
-  fs::path csv = png, script = png;
+  fs::path csv = png;
   csv.replace_extension(".csv");
-  script.replace_extension(".gp");
   io::write_text_atomically(csv, plot::to_csv(t));
 
   // The check's block means (omega_0 as omega/Omega, the torque), one row per block.

@@ -19,7 +19,7 @@ struct SteadyPlotInput {
   std::string source;  // the run file, for the caption
 };
 
-// Throws std::runtime_error if the run has no series, or gnuplot fails.
+// A run without a series gets a picture that says so. Throws std::runtime_error if gnuplot fails.
 void draw_steady_plot(const SteadyPlotInput& in, const std::filesystem::path& png);
 
 }  // namespace dem::steady
