@@ -135,3 +135,7 @@ get_property(sanitizer_tests GLOBAL PROPERTY SHEAR3D_SANITIZER_TESTS)
 list(REMOVE_ITEM sanitizer_tests test_figure_settings test_fuzz_cli test_fuzz_specs test_fuzz_lammps test_fuzz_checkpoint
                                  test_pair_kernel_sse2 test_pair_kernel_avx2 test_random_bottom)
 add_custom_target(sanitizer_tests DEPENDS ${sanitizer_tests})
+
+# Conventions: --version, CITATION.cff, a bare `make` printing help, scripts/install-deps without apt.
+add_test(NAME install_deps_no_apt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_install_deps.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_deps_no_apt PROPERTIES LABELS cli)
