@@ -1,2 +1,2 @@
-# The targets live in Makefile.repro: make reproduce | make test | make bench | make build
+# The targets live in Makefile.repro: make reproduce | make test | make bench | make build; `make` lists them
 include Makefile.repro
