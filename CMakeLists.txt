@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(shear3d VERSION 0.1.0 LANGUAGES C CXX)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(shear3dDependencies)  # shear3d_find_package, shear3d_pkg_check; gnuplot checked first
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -55,11 +57,11 @@ endif()
 option(SHEAR3D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SHEAR3D_BUILD_BENCH "Build the benchmarks" ON)
 
-find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(tomlplusplus 3 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
+shear3d_find_package(libhdf5-dev HDF5 COMPONENTS C)
+shear3d_find_package(libtomlplusplus-dev tomlplusplus 3)
+shear3d_find_package(nlohmann-json3-dev nlohmann_json 3)
+shear3d_find_package(libcli11-dev CLI11)
+shear3d_find_package(libfmt-dev fmt)
 
 add_subdirectory(engine)
 add_subdirectory(figures)

@@ -39,7 +39,7 @@ target_compile_options(shear3d_parallel PRIVATE -Wall -Wextra -Wpedantic)
 
 # MPI: the session and the domain decomposition over MPI_COMM_WORLD. The only code that includes mpi.h
 # (PRIVATE: MPI's flags do not reach the users of its headers).
-find_package(MPI REQUIRED COMPONENTS CXX)
+shear3d_find_package(libopenmpi-dev MPI COMPONENTS CXX)
 add_library(shear3d_mpi STATIC mpi/mpi_session.cpp mpi/mpi_domain.cpp)
 target_link_libraries(shear3d_mpi PUBLIC shear3d_parallel PRIVATE MPI::MPI_CXX)
 target_compile_options(shear3d_mpi PRIVATE -Wall -Wextra)

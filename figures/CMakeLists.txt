@@ -3,7 +3,7 @@
 # (shear3d_files) and never links the simulator (tests/cli/test_layers.sh checks the includes).
 
 # Analysis: the fits and reductions of the figures. Numerics only (Eigen); no files, no specs.
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+shear3d_find_package(libeigen3-dev Eigen3 3.4 NO_MODULE)
 add_library(shear3d_analysis STATIC analysis/least_squares.cpp analysis/profile_fits.cpp analysis/shear_band_theory.cpp
                                      analysis/ensemble.cpp analysis/onset_fit.cpp analysis/line_fit.cpp analysis/pareto.cpp)
 target_include_directories(shear3d_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -11,8 +11,7 @@ target_link_libraries(shear3d_analysis PRIVATE Eigen3::Eigen)
 target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)
 
 # Off-screen rendering (OSMesa): the only code that includes GL headers.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+shear3d_pkg_check(libosmesa6-dev OSMESA osmesa IMPORTED_TARGET)
 add_library(shear3d_render STATIC render/offscreen_canvas.cpp render/band_map.cpp render/slice_view.cpp
                            render/cell_schematic.cpp)
 target_include_directories(shear3d_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -21,8 +20,8 @@ target_compile_options(shear3d_render PRIVATE -Wall -Wextra)
 
 # Plotting: tables (CSV), running gnuplot (the only code that starts it), PNG text chunks and PDF
 # document information (libqpdf: the only code that includes its headers, PRIVATE).
-find_package(PNG REQUIRED)
-pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET GLOBAL libqpdf)  # GLOBAL: tests/ read PDFs back with it
+shear3d_find_package(libpng-dev PNG)
+shear3d_pkg_check(libqpdf-dev QPDF libqpdf IMPORTED_TARGET GLOBAL)  # GLOBAL: tests/ read PDFs back with it
 # qpdf 11 warns unless told which PointerHolder API its users expect; 4: none (it is not used here).
 set_property(TARGET PkgConfig::QPDF APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS POINTERHOLDER_TRANSITION=4)
 file(GLOB_RECURSE SHEAR3D_GNUPLOT_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.gp)

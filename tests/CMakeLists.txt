@@ -1,4 +1,4 @@
-find_package(GTest REQUIRED)
+shear3d_find_package(libgtest-dev GTest)  # SHEAR3D_BUILD_TESTS=OFF builds without
 include(GoogleTest)
 
 # shear3d_add_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its cases
@@ -94,7 +94,7 @@ shear3d_add_test(test_plot_io io SOURCES unit/test_plot_io.cpp LIBS shear3d_plot
 
 # The domain decomposition under mpirun with 1 to 4 processes (oversubscribed on a 2-core machine). The
 # environment lets Open MPI run as root (CI containers), over shared memory, with more processes than cores.
-find_package(MPI REQUIRED COMPONENTS CXX)
+shear3d_find_package(libopenmpi-dev MPI COMPONENTS CXX)
 # plm=isolated: one machine, no ssh needed.
 set(SHEAR3D_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl=self,vader;OMPI_MCA_pml=ob1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_plm=isolated")
 add_executable(test_mpi_domain mpi/test_domain.cpp)
@@ -141,3 +141,6 @@ add_test(NAME citation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_citation.sh 
 add_test(NAME make_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_make_help.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME install_deps_no_apt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_install_deps.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(citation make_help install_deps_no_apt PROPERTIES LABELS cli)
+# Configurations failing with the package to install.
+add_test(NAME configure_missing_packages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_configure_errors.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(configure_missing_packages PROPERTIES LABELS install TIMEOUT 300)
