@@ -10,8 +10,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # -O2 without -ffast-math: results must be bitwise reproducible and NaN checks must work;
-# no fused multiply-adds either (clang and GNU modes would contract and change the bits).
-set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+# no fused multiply-adds either (clang and GNU modes would contract and change the bits). -DNDEBUG: the
+# code has no assert() (tests check with GoogleTest), so it only turns off the libraries' own asserts.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-ffp-contract=off)
 # Contacts are evaluated in batches (engine/core/lanes.hpp): 8 per instruction with AVX-512, 4 with
 # AVX2, 2 with the SSE2 every x86-64 has. The bits are the same either way (lane-wise IEEE arithmetic,
