@@ -17,4 +17,4 @@ target_include_directories(shear3d PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(shear3d PRIVATE shear3d_accuracy_judgement shear3d_spec shear3d_hard shear3d_io shear3d_mpi shear3d_figures
                                       shear3d_revision CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(shear3d PRIVATE -Wall -Wextra)
-target_compile_definitions(shear3d PRIVATE SHEAR3D_SIMD_NAME="${SHEAR3D_SIMD_RESOLVED}")
+target_compile_definitions(shear3d PRIVATE SHEAR3D_SIMD_NAME="${SHEAR3D_SIMD_RESOLVED}" SHEAR3D_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@
 //   shear3d bench SPEC [--steps N] [--set ...]          throughput of the driven cell; last line JSON
 //   shear3d check SPEC [--set ...]                      validate and print the resolved scene
 //   shear3d keys [--figures]                            every spec key (or figure setting) with unit and default
+//   shear3d --version                                    the version and the code revision
 // Exit codes: 0 ok, 1 failure, 2 bad input (spec, options), 3 the run became unstable.
 // Under mpirun (or srun), run, pack and bench share the simulation among the processes (MPI domain
 // decomposition); the first process writes and prints. Any failure ends every process with its code.
@@ -29,6 +30,7 @@
 #include "pipeline/registry.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/revision.hpp"
 #include "mpi/mpi_session.hpp"
 #include "spec/cell_spec.hpp"
 
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
   const mpi::Session mpi(argc, argv);
   CLI::App cli{"shear3d: granular shear in a split-bottom Couette cell (DEM, reduced units d = m = g = 1)"};
   cli.require_subcommand(1);
+  // The version of CMake's project() (SHEAR3D_VERSION) and the code revision the build recorded.
+  cli.set_version_flag("--version", [] { return std::string("shear3d ") + SHEAR3D_VERSION + " (revision " + code_revision() + ")"; });
 
   app::RunArgs run;
   auto* run_cmd = spec_command(cli, "run", "simulate one cell and write DIR/run.h5", run);

@@ -137,10 +137,12 @@ list(REMOVE_ITEM sanitizer_tests test_figure_settings test_fuzz_cli test_fuzz_sp
 add_custom_target(sanitizer_tests DEPENDS ${sanitizer_tests})
 
 # Conventions: --version, CITATION.cff, a bare `make` printing help, scripts/install-deps without apt.
+add_test(NAME cli_version COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_version.sh $<TARGET_FILE:shear3d> ${PROJECT_SOURCE_DIR}
+                                  ${PROJECT_BINARY_DIR}/engine/generated/revision.cpp)
 add_test(NAME citation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_citation.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME make_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_make_help.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME install_deps_no_apt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_install_deps.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(citation make_help install_deps_no_apt PROPERTIES LABELS cli)
+set_tests_properties(cli_version citation make_help install_deps_no_apt PROPERTIES LABELS cli)
 # Configurations failing with the package to install.
 add_test(NAME configure_missing_packages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_configure_errors.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(configure_missing_packages PROPERTIES LABELS install TIMEOUT 300)
