@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(shear3d VERSION 0.1.0 LANGUAGES C CXX)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(shear3dDependencies)  # shear3d_find_package, shear3d_pkg_check; gnuplot checked first
 
 set(CMAKE_CXX_STANDARD 20)
@@ -74,3 +75,4 @@ if(SHEAR3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+include(shear3dInstall)  # cmake --install: the binary, and the engine as find_package(shear3d)

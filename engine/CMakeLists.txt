@@ -5,6 +5,9 @@ add_custom_target(shear3d_revision_file
           -P ${CMAKE_CURRENT_SOURCE_DIR}/core/write_revision.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
 
+# Where the headers are, here and installed (cmake/shear3dInstall.cmake): #include "sim/simulation.hpp".
+set(SHEAR3D_ENGINE_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/shear3d>)
+
 # Physics: particles, contact laws, neighbour lists, integration, the step loop. No I/O, no specs.
 add_library(shear3d_physics STATIC
   particles/particle_store.cpp
@@ -28,7 +31,7 @@ add_library(shear3d_physics STATIC
   scene/packing.cpp
   scene/cell_run.cpp
 )
-target_include_directories(shear3d_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(shear3d_physics PUBLIC ${SHEAR3D_ENGINE_INCLUDE})
 # -fno-math-errno: sqrt without the errno branch, so batched square roots vectorise (values unchanged).
 target_compile_options(shear3d_physics PUBLIC -fno-math-errno -Wno-psabi PRIVATE ${SHEAR3D_SIMD_FLAGS} -Wall -Wextra -Wpedantic)
 
@@ -55,7 +58,7 @@ add_library(shear3d_files STATIC
   io/run_file_reader.cpp
   io/checkpoint_grains.cpp
 )
-target_include_directories(shear3d_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(shear3d_files PUBLIC ${SHEAR3D_ENGINE_INCLUDE})
 target_link_libraries(shear3d_files PRIVATE hdf5::hdf5)
 target_compile_options(shear3d_files PRIVATE -Wall -Wextra -Wpedantic)
 
@@ -87,6 +90,6 @@ target_compile_options(shear3d_hard PRIVATE -Wall -Wextra)
 
 # The code revision as a tiny library, so only it recompiles when the revision changes.
 add_library(shear3d_revision STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
-target_include_directories(shear3d_revision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(shear3d_revision PUBLIC ${SHEAR3D_ENGINE_INCLUDE})
 add_dependencies(shear3d_revision shear3d_revision_file)
 

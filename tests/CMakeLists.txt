@@ -143,6 +143,8 @@ add_test(NAME citation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_citation.sh 
 add_test(NAME make_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_make_help.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME install_deps_no_apt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_install_deps.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_version citation make_help install_deps_no_apt PROPERTIES LABELS cli)
-# Configurations failing with the package to install.
+# cmake --install and a project outside the tree using find_package(shear3d); configurations failing with
+# the package to install.
+add_test(NAME install_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 add_test(NAME configure_missing_packages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_configure_errors.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(configure_missing_packages PROPERTIES LABELS install TIMEOUT 300)
+set_tests_properties(install_consumer configure_missing_packages PROPERTIES LABELS install TIMEOUT 300)
