@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(shear3d VERSION 0.1.0 LANGUAGES C CXX)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(shear3dDependencies)  # shear3d_find_package, shear3d_pkg_check; gnuplot checked first
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -8,8 +11,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # -O2 without -ffast-math: results must be bitwise reproducible and NaN checks must work;
-# no fused multiply-adds either (clang and GNU modes would contract and change the bits).
-set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+# no fused multiply-adds either (clang and GNU modes would contract and change the bits). -DNDEBUG: the
+# code has no assert() (tests check with GoogleTest), so it only turns off the libraries' own asserts.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-ffp-contract=off)
 # Contacts are evaluated in batches (engine/core/lanes.hpp): 8 per instruction with AVX-512, 4 with
 # AVX2, 2 with the SSE2 every x86-64 has. The bits are the same either way (lane-wise IEEE arithmetic,
@@ -55,11 +59,11 @@ endif()
 option(SHEAR3D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SHEAR3D_BUILD_BENCH "Build the benchmarks" ON)
 
-find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(tomlplusplus 3 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
+shear3d_find_package(libhdf5-dev HDF5 COMPONENTS C)
+shear3d_find_package(libtomlplusplus-dev tomlplusplus 3)
+shear3d_find_package(nlohmann-json3-dev nlohmann_json 3)
+shear3d_find_package(libcli11-dev CLI11)
+shear3d_find_package(libfmt-dev fmt)
 
 add_subdirectory(engine)
 add_subdirectory(figures)
@@ -71,3 +75,4 @@ if(SHEAR3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+include(shear3dInstall)  # cmake --install: the binary, and the engine as find_package(shear3d)

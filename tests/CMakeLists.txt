@@ -1,5 +1,5 @@
-find_package(GTest REQUIRED)
-find_package(LibXml2 REQUIRED)  # tests/unit/test_io_xdmf_sidecars.cpp parses the XDMF sidecars
+shear3d_find_package(libgtest-dev GTest)  # SHEAR3D_BUILD_TESTS=OFF builds without
+shear3d_find_package(libxml2-dev LibXml2)  # tests/unit/test_io_xdmf_sidecars.cpp parses the XDMF sidecars
 include(GoogleTest)
 
 # shear3d_add_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its cases
@@ -99,7 +99,7 @@ shear3d_add_test(test_plot_io io SOURCES unit/test_plot_io.cpp LIBS shear3d_plot
 
 # The domain decomposition under mpirun with 1 to 4 processes (oversubscribed on a 2-core machine). The
 # environment lets Open MPI run as root (CI containers), over shared memory, with more processes than cores.
-find_package(MPI REQUIRED COMPONENTS CXX)
+shear3d_find_package(libopenmpi-dev MPI COMPONENTS CXX)
 # plm=isolated: one machine, no ssh needed.
 set(SHEAR3D_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl=self,vader;OMPI_MCA_pml=ob1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_plm=isolated")
 add_executable(test_mpi_domain mpi/test_domain.cpp)
@@ -140,3 +140,16 @@ get_property(sanitizer_tests GLOBAL PROPERTY SHEAR3D_SANITIZER_TESTS)
 list(REMOVE_ITEM sanitizer_tests test_figure_settings test_fuzz_cli test_fuzz_specs test_fuzz_lammps test_fuzz_checkpoint
                                  test_pair_kernel_sse2 test_pair_kernel_avx2 test_random_bottom)
 add_custom_target(sanitizer_tests DEPENDS ${sanitizer_tests})
+
+# Conventions: --version, CITATION.cff, a bare `make` printing help, scripts/install-deps without apt.
+add_test(NAME cli_version COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_version.sh $<TARGET_FILE:shear3d> ${PROJECT_SOURCE_DIR}
+                                  ${PROJECT_BINARY_DIR}/engine/generated/revision.cpp)
+add_test(NAME citation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_citation.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME make_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_make_help.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME install_deps_no_apt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_install_deps.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_version citation make_help install_deps_no_apt PROPERTIES LABELS cli)
+# cmake --install and a project outside the tree using find_package(shear3d); configurations failing with
+# the package to install.
+add_test(NAME install_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME configure_missing_packages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_configure_errors.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_consumer configure_missing_packages PROPERTIES LABELS install TIMEOUT 300)

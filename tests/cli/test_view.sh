@@ -18,7 +18,7 @@ for f in run.h5 state.h5 final.h5 final.h5.xdmf run.h5.xdmf; do [ -s "$tmp/r/$f"
 contains final_xdmf "$tmp/r/final.h5.xdmf" 'final.h5:/particles/all/position/value'
 contains field_xdmf "$tmp/r/run.h5.xdmf" 'TopologyType="2DRectMesh"'
 contains field_ratio "$tmp/r/run.h5.xdmf" 'Name="omega_over_Omega"'
-command -v xmllint >/dev/null && { xmllint --noout "$tmp/r/final.h5.xdmf" "$tmp/r/run.h5.xdmf" && ok || bad "XDMF is not well-formed XML"; }
+xmllint --noout "$tmp/r/final.h5.xdmf" "$tmp/r/run.h5.xdmf" && ok || bad "XDMF is not well-formed XML (xmllint: libxml2-utils)"
 
 expect view 0 "$bin" view "$tmp/r" --width 640 --height 400
 contains view_wrote "$tmp/out" "view.png"
