@@ -34,6 +34,7 @@
 #include "analysis/ensemble.hpp"
 #include "analysis/profile_fits.hpp"
 #include "analysis/steady_state.hpp"
+#include "steady/steady_check.hpp"
 #include "steady/steady_plot.hpp"
 #include "cli/commands.hpp"
 #include "pipeline/figure_numbers.hpp"
@@ -153,28 +154,6 @@ nlohmann::json correlation(const io::RunFileData& d) {
           {"sample_interval", d.sample_interval}};
 }
 
-// The steady-state check (analysis/steady_state.hpp) on omega_0(t) and the disk torque over the averaging
-// window.
-analysis::SteadyVerdict steady_state(const io::RunFileData& d) {
-  const auto& s = d.observables;
-  std::vector<analysis::TrendTest> tests;
-  for (const char* name : {"omega_0", "drive_torque"}) {
-    const measure::ObservableColumn* c = s.find(name);
-    if (!c || !std::isfinite(s.average_start_time) || !std::isfinite(s.average_end_time)) {
-      analysis::TrendTest t;
-      t.name = name;
-      t.reason = "no time series in the run file (output.observables_interval = 0, or written before they were recorded)";
-      tests.push_back(t);
-      continue;
-    }
-    // omega_0's blocks are ratios of sums (weighted by the moment sum m r^2), as the field's omega_0 is.
-    const measure::ObservableColumn* w = std::string(name) == "omega_0" ? s.find("omega_0_moment") : nullptr;
-    tests.push_back(analysis::trend_test(name, s.time, c->values, s.average_start_time, s.average_end_time,
-                                         w ? w->values : std::vector<double>{}));
-  }
-  return analysis::steady_verdict(std::move(tests));
-}
-
 nlohmann::json steady_json(const analysis::SteadyVerdict& v) {
   nlohmann::json j;
   j["verdict"] = v.verdict;
@@ -246,7 +225,7 @@ nlohmann::json analyse_run_file(const std::string& run_file) {
   out.update(fit_profiles(d, c, d.surface.omega_err, d.axial.omega_err));
   out["fixed_block_errors"] = fit_errors(fit_profiles(d, c, d.surface.omega_err_fixed, d.axial.omega_err_fixed));
   out["correlation"] = correlation(d);
-  out["steady_state"] = steady_json(steady_state(d));
+  out["steady_state"] = steady_json(steady::check_steady_state(d));
   if (!d.target.observable.empty())
     out["target"] = {{"observable", d.target.observable}, {"target", d.target.target}, {"reached", finite_or_null(d.target.reached)},
                      {"met", d.target.met}, {"averaged_time", d.target.averaged_time}};
@@ -261,7 +240,7 @@ int analyze_command(const std::string& run_file, const std::string& out_file, co
     const io::RunFileData d = io::read_run_file(run_file);
     const auto cfg = nlohmann::json::parse(d.config_json);
     steady::SteadyPlotInput in{&d, cfg.at("omega").get<double>(), cfg.at("split_radius").get<double>(),
-                               cfg.at("fill_height").get<double>(), steady_state(d), run_file};
+                               cfg.at("fill_height").get<double>(), steady::check_steady_state(d), run_file};
     steady::draw_steady_plot(in, steady_plot);
   }
   if (out_file.empty()) fmt::print("{}\n", out.dump(2));

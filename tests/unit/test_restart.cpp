@@ -141,7 +141,16 @@ TEST(Restart, ResumedCellRunGivesTheUninterruptedFieldsBitForBit) {
   c.average_time = 0.6;
   c.sample_interval = 0.01;
   c.blocks = 3;
+  c.observables_interval = 0.02;  // the time series too must come out whole
   const scene::CellRunResult plain = scene::run_cell(c);
+  auto expect_same_series = [&](const scene::CellRunResult& r) {
+    ASSERT_EQ(r.observables.step, plain.observables.step);
+    EXPECT_TRUE(same_bits(r.observables.time, plain.observables.time));
+    ASSERT_EQ(r.observables.columns.size(), plain.observables.columns.size());
+    for (std::size_t k = 0; k < r.observables.columns.size(); ++k)
+      EXPECT_TRUE(same_bits(r.observables.columns[k].values, plain.observables.columns[k].values)) << r.observables.columns[k].name;
+  };
+  EXPECT_GE(plain.observables.samples(), 40u);
   std::vector<scene::CellCheckpoint> saved;
   scene::CheckpointHooks hooks;
   hooks.every_steps = 1000;
@@ -164,6 +173,7 @@ TEST(Restart, ResumedCellRunGivesTheUninterruptedFieldsBitForBit) {
     EXPECT_EQ(r.resumed_from_step, k->sim.step);
     EXPECT_TRUE(same_bits(plain.omega.omega, r.omega.omega));
     expect_same_result(plain.omega, r.omega);
+    expect_same_series(r);
   }
   // The averaging accumulators also survive the checkpoint file (every double, the blocking tree included).
   const auto dir = std::filesystem::temp_directory_path() / ("shear3d_ckpt_avg_" + std::to_string(::getpid()));
@@ -175,6 +185,7 @@ TEST(Restart, ResumedCellRunGivesTheUninterruptedFieldsBitForBit) {
   const scene::CellRunResult r = scene::run_cell(c, {}, {}, resume);
   SCOPED_TRACE("average, through the checkpoint file");
   expect_same_result(plain.omega, r.omega);
+  expect_same_series(r);
   // The run is long enough for the blocking to see several levels.
   EXPECT_GE(plain.omega.samples, 32);
   EXPECT_TRUE(std::isfinite(plain.omega.drive_torque_tau_int));
