@@ -12,7 +12,7 @@ add_executable(shear3d run_log.cpp shear3d.cpp commands.cpp progress.cpp start_s
                        import_lammps_command.cpp plan_command.cpp plan_rules.cpp accuracy_plan_command.cpp accuracy_command.cpp
                        accuracy/rows.cpp accuracy/results.cpp accuracy/knob_verdicts.cpp accuracy/names.cpp
                        accuracy/markdown.cpp accuracy/plot.cpp target_command.cpp figure_command.cpp summary_command.cpp
-                       analyze_command.cpp pool_command.cpp hard_command.cpp view_command.cpp)
+                       analyze_command.cpp eta_command.cpp pool_command.cpp hard_command.cpp view_command.cpp)
 target_include_directories(shear3d PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(shear3d PRIVATE shear3d_accuracy_judgement shear3d_spec shear3d_hard shear3d_io shear3d_mpi shear3d_figures
                                       shear3d_revision CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -32,6 +32,8 @@ struct SummaryArgs {
 };
 
 int plan_command(const PlanArgs& args);
+// The batch's overall ETA from the speed measured on this machine (apps/eta_command.cpp).
+int eta_command(const std::string& plan, int jobs, const std::string& argv0);
 // plan --study experiments/accuracy/<preset>.toml: the accuracy-cost study's graph (apps/accuracy_plan_command.cpp).
 int accuracy_plan_command(const PlanArgs& args);
 // RESULTS/accuracy.json, ACCURACY.md and accuracy.png/.pdf from the study's pooled rows.

@@ -78,7 +78,7 @@ int plan_command(const PlanArgs& a) {
       "ifeq ($(filter grouped-target,$(.FEATURES)),)\n"
       "$(error this makefile needs GNU make 4.3 or later (grouped targets); this is make $(MAKE_VERSION))\n"
       "endif\n"
-      "SHEAR3D ?= {}\nLAUNCH ?=\nSPEC_ARGS := {}\n\n",
+      "SHEAR3D ?= {}\nLAUNCH ?=\nJOBS ?= 1\nSPEC_ARGS := {}\n\n",
       a.experiments, preset.empty() ? "none" : preset, a.shear3d, spec_args);
   // The drawing code's revision: rewritten only when it changes, so the figures and the report are redrawn
   // exactly when the figure pipeline's code does (a rebuilt binary alone redraws nothing). Deleted, make
@@ -118,7 +118,8 @@ int plan_command(const PlanArgs& a) {
     const std::string label = h_label(r.fill_height, rs) + (study.realisations > 1 ? fmt::format(" r{}", r.realisation) : "");
     mk += run_rule(run_dir(r), pack_path(r), needs_pack,
                    "$(SPEC_ARGS) --set " + sh(r.fill_height_set) + (r.realisation > 0 ? " --set " + sh(r.seed_set) : ""), r.run_id,
-                   (R / "packs").string(), label + " " + r.run_id.substr(0, 8));
+                   (R / "packs").string(), label + " " + r.run_id.substr(0, 8),
+                   "@$(SHEAR3D) eta " + (R / "plan.json").string() + " --jobs $(JOBS)");
     mk += analysis_rule(run_dir(r));
   }
   // The pooling: per fill height, the realisations' analyses and fields into one ensemble.
@@ -136,7 +137,8 @@ int plan_command(const PlanArgs& a) {
   top["runs"] = nlohmann::json::array();
   for (const auto& r : study.runs)
     top["runs"].push_back({{"id", r.run_id}, {"H", r.fill_height}, {"H_over_Rs", r.fill_height / rs}, {"realisation", r.realisation},
-                           {"seed", r.seed}, {"dir", run_dir(r)}, {"pack", r.uses_pack ? pack_path(r) : ""}});
+                           {"seed", r.seed}, {"dir", run_dir(r)}, {"pack", r.uses_pack ? pack_path(r) : ""},
+                           {"driven_particle_steps", estimate_cost(r.config).driven_particle_steps}});
   auto height_json = [&](std::size_t i) {
     nlohmann::json ids = nlohmann::json::array();
     for (const std::size_t k : study.runs_at(i)) ids.push_back(study.runs[k].run_id);

@@ -58,10 +58,10 @@ std::string pack_rule(const std::string& pack_path, const std::string& spec_args
 }
 
 std::string run_rule(const std::string& run_dir, const std::string& pack_path, bool needs_pack, const std::string& spec_args,
-                     const std::string& run_id, const std::string& packs_dir, const std::string& label) {
-  return fmt::format("{}/run.h5:{}\n{}\t$(LAUNCH) $(SHEAR3D) run {} --expect-id {} --packs {} --out {} --label {}\n\n", run_dir,
+                     const std::string& run_id, const std::string& packs_dir, const std::string& label, const std::string& then) {
+  return fmt::format("{}/run.h5:{}\n{}\t$(LAUNCH) $(SHEAR3D) run {} --expect-id {} --packs {} --out {} --label {}\n{}\n", run_dir,
                      needs_pack ? " | " + pack_path : "", skip_known_failure(run_dir + "/run.failed.txt"), spec_args, run_id, packs_dir,
-                     run_dir, sh(label));
+                     run_dir, sh(label), then.empty() ? "" : "\t" + then + "\n");
 }
 
 // The analysis is milliseconds: redone whenever the binary changes, never re-simulated for it. It also

@@ -24,7 +24,8 @@ std::string ensemble_label(double h, double rs, const std::vector<std::string>& 
 // make rules: the pack (settled by `shear3d pack`), the run, its analysis, an ensemble's pooling.
 std::string pack_rule(const std::string& pack_path, const std::string& spec_args, const std::string& pack_id);
 std::string run_rule(const std::string& run_dir, const std::string& pack_path, bool needs_pack, const std::string& spec_args,
-                     const std::string& run_id, const std::string& packs_dir, const std::string& label);
+                     const std::string& run_id, const std::string& packs_dir, const std::string& label,
+                     const std::string& then = "");  // a further recipe line (e.g. the batch's ETA)
 std::string analysis_rule(const std::string& run_dir);
 std::string pool_rule(const std::string& ensemble_file, const std::string& plan_json, const std::vector<std::string>& run_dirs,
                       const std::string& label);

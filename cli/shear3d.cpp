@@ -169,6 +169,12 @@ int main(int argc, char** argv) {
   reference_cmd->add_option("seeds", reference_seeds, "RESULTS of the seeds, the reference seed first")->required()->check(CLI::ExistingDirectory);
   reference_cmd->add_option("--out", reference_out, "reference directory")->required();
 
+  std::string eta_plan;
+  int eta_jobs = 1;
+  auto* eta_cmd = cli.add_subcommand("eta", "the batch's overall ETA from the measured speed (make prints it after each run)");
+  eta_cmd->add_option("plan", eta_plan, "RESULTS/plan.json")->required()->check(CLI::ExistingFile);
+  eta_cmd->add_option("--jobs", eta_jobs, "runs side by side")->check(CLI::PositiveNumber);
+
   app::SummaryArgs summary;
   auto* summary_cmd = cli.add_subcommand("summary", "runs done, reused, failed and missing after a batch");
   summary_cmd->add_option("plan", summary.plan, "RESULTS/plan.json")->required()->check(CLI::ExistingFile);
@@ -245,6 +251,7 @@ int main(int argc, char** argv) {
     if (*accuracy_cmd) return app::accuracy_command(accuracy_plan);
     if (*target_cmd) return app::target_command(target_plan, target_goal, target_needed);
     if (*summary_cmd) return app::summary_command(summary);
+    if (*eta_cmd) return app::eta_command(eta_plan, eta_jobs, argv[0]);
     if (*report_cmd) return app::report_command(report_plan);
     if (*pool_cmd) return app::pool_command(pool_plan, pool_label);
     if (*regress_cmd) return app::regress_command(regress_results, regress_reference);

@@ -40,7 +40,7 @@ target_compile_options(shear3d_plot PRIVATE -Wall -Wextra -Wpedantic)
 add_library(shear3d_figures STATIC
   pipeline/figure_context.cpp pipeline/registry.cpp pipeline/pooled_onset.cpp
   fig1/fig1.cpp fig2/fig2.cpp fig3/fig3.cpp fig4/fig4.cpp fig5/fig5.cpp
-  report/claims_report.cpp regression/regression.cpp view/state_view.cpp steady/steady_check.cpp steady/steady_plot.cpp)
+  report/claims_report.cpp report/steady_runs.cpp regression/regression.cpp view/state_view.cpp steady/steady_check.cpp steady/steady_plot.cpp)
 target_include_directories(shear3d_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shear3d_figures PUBLIC shear3d_analysis shear3d_render shear3d_plot shear3d_files shear3d_revision
                                               nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

@@ -80,6 +80,10 @@ set_tests_properties(docs_every_key PROPERTIES LABELS cli)
 add_test(NAME view_final_state COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_view.sh $<TARGET_FILE:shear3d>
          ${PROJECT_SOURCE_DIR}/experiments/cell.toml)
 set_tests_properties(view_final_state PROPERTIES LABELS cli TIMEOUT 300)
+# A run's time series, steady-state check, steady.png and run.log, through the binary on the tiny cell.
+add_test(NAME observables_and_steady_state COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_observables.sh $<TARGET_FILE:shear3d>
+         ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny.toml)
+set_tests_properties(observables_and_steady_state PROPERTIES LABELS cli TIMEOUT 300)
 # The folders' dependencies: engine/ knows nothing of figures/ or cli/; figures/ never reaches the simulator.
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS unit)

@@ -13,7 +13,7 @@ TrendTest trend_test(const std::string& name, const std::vector<double>& time, c
   std::vector<double> t, y, w;
   for (std::size_t k = 0; k < time.size() && k < value.size(); ++k) {
     const double wk = weight.empty() ? 1.0 : k < weight.size() ? weight[k] : NAN;
-    if (time[k] >= start && time[k] <= end && std::isfinite(value[k]) && wk > 0.0 && std::isfinite(wk))
+    if (time[k] > start && time[k] <= end && std::isfinite(value[k]) && wk > 0.0 && std::isfinite(wk))
       t.push_back(time[k]), y.push_back(value[k]), w.push_back(wk);
   }
   out.samples = t.size();

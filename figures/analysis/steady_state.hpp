@@ -33,7 +33,7 @@ struct TrendTest {
   std::vector<double> block_time, block_value;  // what the line is fitted to
 };
 
-// The test on the samples with start <= time <= end; NaN samples (an empty axis bin) are skipped. With
+// The test on the samples with start < time <= end (the averaged field's samples); NaN samples (an empty axis bin) are skipped. With
 // `weight` (one per sample, e.g. omega_0's moment sum m r^2) a block's value is the weighted mean, the
 // ratio of sums the averaged field takes; samples of weight <= 0 are skipped.
 TrendTest trend_test(const std::string& name, const std::vector<double>& time, const std::vector<double>& value,

@@ -16,6 +16,7 @@
 #include "analysis/ensemble.hpp"
 #include "analysis/least_squares.hpp"
 #include "report/claims_report.hpp"
+#include "report/steady_runs.hpp"
 #include "pipeline/json_numbers.hpp"
 #include "core/error.hpp"
 #include "core/revision.hpp"
@@ -284,6 +285,8 @@ int report_command(const std::string& plan_path) {
                    "accuracy study's friction rows: `make accuracy" + std::string(preset_name == "default" ? "" : " PRESET=" + preset_name) +
                    "` has not been run for this preset (" + accuracy.string() + ").\n";
   }
+  const SteadyRuns steady = steady_runs(plan);
+  summary["steady_state"] = steady.summary;
   io::write_text_atomically(R / "summary.json", summary.dump(2) + "\n");
   std::string md = fmt::format("# Claims of Cheng et al. (2006) at preset `{}` (R_s = {} d, {} fill heights x {} realisations, revision {})\n\n"
                                "Each claim is judged on the ensemble: means over the realisations, with their standard error "
@@ -305,7 +308,7 @@ int report_command(const std::string& plan_path) {
         "1 means one run's error bar is honest about another realisation; the within-run error is from the blocking "
         "analysis, the 'fixed blocks' column from protocol.blocks equal blocks (the estimate before it).\n\n"
         "| quantity | heights | spread / within-run error, fixed blocks | spread / within-run error, blocking | median spread (s.d.) |\n"
-        "|---|---|---|---|---|\n" + ratio_md + accuracy_md;
+        "|---|---|---|---|---|\n" + ratio_md + steady.markdown + accuracy_md;
   io::write_text_atomically(R / "REPORT.md", md);
   fmt::print("report: {} of {} claims hold on the ensemble of {} realisations -> {}\n", held, claims.size(), realisations,
              (R / "REPORT.md").string());

@@ -38,6 +38,11 @@ n_runs=$(ls "$R"/runs/*/run.h5 2>/dev/null | wc -l)
 [ "$(ls "$R"/packs/*.h5 | wc -l)" -eq 1 ] && ok || bad "make_all: expected one shared pack"
 for f in fig1 fig2 fig3 fig4 fig5; do [ -f "$R/$f/runs.json" ] && ok || bad "make_all: no $f/runs.json"; done
 contains started_from_pack "$tmp/out" "started from: pack"
+# The batch's overall ETA after each run, from the speed of the runs finished so far.
+contains batch_eta "$tmp/out" "batch: 1 of 2 runs done; ETA about "
+contains batch_eta_rate "$tmp/out" "particle-steps/s per job, median of the 1 finished runs"
+contains batch_eta_end "$tmp/out" "batch: all 2 runs done"
+[ "$(ls "$R"/runs/*/steady.png | wc -l)" -eq 2 ] && ok || bad "make_all: expected a steady.png per run"
 [ "$(ls "$R"/runs/*/analysis.json | wc -l)" -eq 2 ] && ok || bad "make_all: expected an analysis.json per run"
 contains figure_has_analysis "$R/fig1/runs.json" '"R_c_over_Rs"'
 ls "$R"/runs/*/state.h5 >/dev/null 2>&1 && ok || bad "make_all: runs leave no state.h5"

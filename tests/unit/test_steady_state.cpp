@@ -39,11 +39,11 @@ TEST(SteadyState, SlopeOfTheBlockMeansIsTheClosedForm) {
   const double b = 0.3, e = 0.7;
   Series s;
   for (int k = 0; k < 80; ++k) s.t.push_back(k), s.y.push_back(b * k + e * ((k / 10) % 2 == 0 ? 1.0 : -1.0));
-  const analysis::TrendTest t = analysis::trend_test("y", s.t, s.y, 0.0, 79.0);
+  const analysis::TrendTest t = analysis::trend_test("y", s.t, s.y, -1.0, 79.0);  // (start, end]: t = 0 is in
   ASSERT_TRUE(t.tested);
   EXPECT_NEAR(t.slope, b - 40.0 * e / 4200.0, 1e-13);
   EXPECT_NEAR(t.t_centre, 39.5, 1e-12);
-  EXPECT_NEAR(t.drift, t.slope * 79.0, 1e-12);
+  EXPECT_NEAR(t.drift, t.slope * 80.0, 1e-12);
   EXPECT_EQ(t.block_value.size(), 8u);
   EXPECT_EQ(t.samples, 80u);
 }
