@@ -59,6 +59,7 @@ add_library(shear3d_files STATIC
   io/run_file_reader.cpp
   io/checkpoint_grains.cpp
   io/observables_file.cpp
+  io/h5md_root.cpp
   io/grain_frame.cpp
   io/field_xdmf.cpp
 )

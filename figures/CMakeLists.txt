@@ -13,6 +13,13 @@ target_compile_options(shear3d_analysis PRIVATE -Wall -Wextra -Wpedantic)
 
 # Off-screen rendering (OSMesa): the only code that includes GL headers.
 shear3d_pkg_check(libosmesa6-dev OSMESA osmesa IMPORTED_TARGET)
+# The steady-state check of a run's series (no drawing): its own library, so its tests need not build the
+# figure pipeline (under the sanitizers, .ci/run).
+add_library(shear3d_steady_check STATIC steady/steady_check.cpp)
+target_include_directories(shear3d_steady_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shear3d_steady_check PUBLIC shear3d_analysis shear3d_files)
+target_compile_options(shear3d_steady_check PRIVATE -Wall -Wextra -Wpedantic)
+
 add_library(shear3d_render STATIC render/offscreen_canvas.cpp render/band_map.cpp render/slice_view.cpp
                            render/cell_schematic.cpp render/grain_scene.cpp)
 target_include_directories(shear3d_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -40,8 +47,8 @@ target_compile_options(shear3d_plot PRIVATE -Wall -Wextra -Wpedantic)
 add_library(shear3d_figures STATIC
   pipeline/figure_context.cpp pipeline/registry.cpp pipeline/pooled_onset.cpp
   fig1/fig1.cpp fig2/fig2.cpp fig3/fig3.cpp fig4/fig4.cpp fig5/fig5.cpp
-  report/claims_report.cpp report/steady_runs.cpp regression/regression.cpp view/state_view.cpp steady/steady_check.cpp steady/steady_plot.cpp)
+  report/claims_report.cpp report/steady_runs.cpp regression/regression.cpp view/state_view.cpp steady/steady_plot.cpp)
 target_include_directories(shear3d_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shear3d_figures PUBLIC shear3d_analysis shear3d_render shear3d_plot shear3d_files shear3d_revision
+target_link_libraries(shear3d_figures PUBLIC shear3d_analysis shear3d_steady_check shear3d_render shear3d_plot shear3d_files shear3d_revision
                                               nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 target_compile_options(shear3d_figures PRIVATE -Wall -Wextra)

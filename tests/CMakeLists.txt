@@ -61,7 +61,7 @@ add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $
 set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 300)
 shear3d_add_test(test_restart unit SOURCES unit/test_restart.cpp LIBS shear3d_io)
 shear3d_add_test(test_observables unit SOURCES unit/test_observables.cpp)
-shear3d_add_test(test_steady_state unit SOURCES unit/test_steady_state.cpp LIBS shear3d_io shear3d_figures)
+shear3d_add_test(test_steady_state unit SOURCES unit/test_steady_state.cpp LIBS shear3d_io shear3d_steady_check)
 
 add_test(NAME batch_runner COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch.sh $<TARGET_FILE:shear3d>
                                    ${PROJECT_SOURCE_DIR}/experiments)

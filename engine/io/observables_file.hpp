@@ -15,8 +15,6 @@
 
 namespace dem::io {
 
-// H5MD 1.1's root group /h5md: version {1, 1}, author name, creator "shear3d" and its version.
-void write_h5md_root(H5File& f, const std::string& author, const std::string& creator_version);
 void write_observables(H5File& f, const measure::ObservableSeries& s);
 bool has_observables(const H5File& f);
 // Throws std::runtime_error naming the object when the layout is broken (lengths, steps not ascending,

@@ -9,6 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/packing_attributes.hpp"
 #include "io/h5_file.hpp"
+#include "io/h5md_root.hpp"
 #include "io/observables_file.hpp"
 
 namespace dem::io {

@@ -58,6 +58,8 @@
 //                             gravity_change, elastic_change, kinetic_end, elastic_end, residual
 //                             (= drive_work + stiffness - damping - sliding - the three changes), steps
 //   /settle            attrs time (tau), ke_per_grain (m g d); wall_s, cpu_s (s) of building and settling
+//   /h5md, /observables (output.observables_interval > 0): H5MD 1.1's root group and the driven stages'
+//                             time series, io/observables_file.hpp (names and units: measure/observables.hpp)
 //                            the pack the run was cut from, where the pack recorded them
 //   /target            attrs observable, target, reached (the within-run error at the end), met (1/0),
 //                            averaged_time (tau), extra_wall_s (s past protocol.average_time): only in

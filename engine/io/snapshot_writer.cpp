@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/h5md_root.hpp"
 #include "io/xml_text.hpp"
 
 namespace dem::io {
@@ -54,14 +55,7 @@ H5mdSnapshotWriter::H5mdSnapshotWriter(const fs::path& path, const ParticleStore
 
   file_.emplace(H5File::create(h5_.temp()));
   H5File& f = *file_;
-  const std::vector<std::int64_t> version{1, 1};
-  f.create_group("/h5md");
-  f.set_attribute("/h5md", "version", std::span<const std::int64_t>(version));
-  f.create_group("/h5md/author");
-  f.set_attribute("/h5md/author", "name", author);
-  f.create_group("/h5md/creator");
-  f.set_attribute("/h5md/creator", "name", "shear3d");
-  f.set_attribute("/h5md/creator", "version", creator_version);
+  write_h5md_root(f, author, creator_version);
 
   f.create_group(kAll + "/box");
   f.set_attribute(kAll + "/box", "dimension", std::int64_t{3});

@@ -8,6 +8,7 @@
 #include "core/revision.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/gnuplot_scripts.hpp"
+#include "plot/gnuplot_variables.hpp"
 #include "plot/png_text.hpp"
 #include "render/grain_scene.hpp"
 
@@ -36,12 +37,6 @@ std::string hex(unsigned r, unsigned g, unsigned b) {
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", r, g, b);
   return buf;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
 }
 
 // Text that gnuplot's enhanced mode prints as is (a path's _ and ^ are not sub- and superscripts).
@@ -111,24 +106,24 @@ void draw_state_view(const StateViewInput& in, const StateViewOptions& options) 
   script.replace_extension(".gp");
   io::write_png_rgba(scene_png, scene_w, scene_h, pixels);
 
-  std::string vars = "scene = " + quoted(scene_png.string()) + "\n";
-  vars += "scene_w = " + std::to_string(scene_w) + "\nscene_h = " + std::to_string(scene_h) + "\n";
+  plot::GnuplotVariables vars;
+  vars.string("scene", scene_png.string());
+  vars.number("scene_w", scene_w);
+  vars.number("scene_h", scene_h);
   char title[256];
   std::snprintf(title, sizeof title, "run %s: H = %.3g d = %.3g R_s, R_s = %.3g d, %zu grains", in.run_id.c_str(), in.fill_height,
                 in.fill_height / in.split_radius, in.split_radius, g.size());
-  vars += "title_text = " + quoted(title) + "\n";
-  vars += "caption = " + quoted("final state of " + enhanced_literal(in.source) + "; grain colour ω/Ω = v_{θ} / (r Ω)") + "\n";
-  const auto& stops = omega_palette();
-  vars += "array stop_at[" + std::to_string(stops.size()) + "]\narray stop_colour[" + std::to_string(stops.size()) + "]\n";
-  for (std::size_t k = 0; k < stops.size(); ++k) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "stop_at[%zu] = %g; stop_colour[%zu] = '%s'\n", k + 1, stops[k].at, k + 1,
-                  hex(stops[k].r, stops[k].g, stops[k].b).c_str());
-    vars += buf;
-  }
-  vars += "disk_colour = '" + hex(kDisk.r, kDisk.g, kDisk.b) + "'\nring_colour = '" + hex(kRing.r, kRing.g, kRing.b) + "'\n";
+  vars.string("title_text", title);
+  vars.string("caption", "final state of " + enhanced_literal(in.source) + "; grain colour ω/Ω = v_{θ} / (r Ω)");
+  std::vector<double> stop_at;
+  std::vector<std::string> stop_colour;
+  for (const auto& stop : omega_palette()) stop_at.push_back(stop.at), stop_colour.push_back(hex(stop.r, stop.g, stop.b));
+  vars.numbers("stop_at", stop_at);
+  vars.strings("stop_colour", stop_colour);
+  vars.string("disk_colour", hex(kDisk.r, kDisk.g, kDisk.b));
+  vars.string("ring_colour", hex(kRing.r, kRing.g, kRing.b));
   const std::string body = std::string("# shear3d view, drawn by shear3d ") + code_revision() + " (figures/view/view.gp after figures/plot/style.gp)\n" +
-                           vars + "\n" + std::string(plot::gnuplot_script("style")) + "\n" + std::string(plot::gnuplot_script("view"));
+                           vars.text + "\n" + std::string(plot::gnuplot_script("style")) + "\n" + std::string(plot::gnuplot_script("view"));
   io::run_gnuplot(script, body,
                   {{"pngcairo size " + std::to_string(options.width) + "," + std::to_string(options.height) + " font 'DejaVu Sans,16'", out}});
   io::add_png_text(out, {{"Title", std::string("shear3d view: ") + title}, {"Software", std::string("shear3d ") + code_revision()}, {"Source", in.source}});

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CITATION.cff: well-formed (block YAML of the shapes CFF uses; with PyYAML, parsed too), the keys CFF 1.2.0
 # requires, the version of project() in CMakeLists.txt, the licence of LICENSE, and the paper reproduced
-# as preferred citation (its DOI, its 8 authors).
+# among its references (its DOI, its 8 authors), the software itself being what is cited.
 # Usage: test_citation.sh SOURCE_DIR
 set -u
 python3 - "$1" <<'PY'
@@ -26,12 +26,12 @@ for n, line in enumerate(text.splitlines(), 1):
     if not m or current is None:
         fails.append(f"line {n}: not a 'key: value' line: {line!r}")
         continue
-    if current == "preferred-citation":
-        if m.group(1) == "  " and not m.group(2):
-            cited[m.group(3)] = (m.group(4) or "").strip('"')
+    if current == "references":
+        if len(m.group(1)) + len(m.group(2) or "") == 4:  # the first reference's own keys
+            cited.setdefault(m.group(3), (m.group(4) or "").strip('"'))
         if m.group(3) == "family-names":
             authors += 1
-for key in ("cff-version", "message", "title", "version", "authors", "license", "preferred-citation"):
+for key in ("cff-version", "message", "title", "version", "authors", "license", "references"):
     if key not in top:
         fails.append(f"missing key {key}")
 cmake = (src / "CMakeLists.txt").read_text()
@@ -42,9 +42,9 @@ for key, want in expect.items():
     if top.get(key) != want:
         fails.append(f"{key} is {top.get(key)!r}, expected {want!r}")
 if cited.get("doi") != "10.1103/PhysRevLett.96.038001":
-    fails.append(f"preferred-citation doi {cited.get('doi')!r}")
+    fails.append(f"references doi {cited.get('doi')!r}")
 if authors != 8:
-    fails.append(f"preferred-citation has {authors} authors, the paper 8")
+    fails.append(f"references: {authors} authors, the paper has 8")
 try:
     import yaml
 except ImportError:
