@@ -101,7 +101,7 @@ TEST(CellSpecResolved, TextHoldsEveryKeyAndNoRelativeLengths) {
   const auto r = parse("[geometry]\nfill_height = \"0.4R_s\"\n");
   EXPECT_FALSE(contains(r.text, "R_s"));
   EXPECT_TRUE(contains(r.text, "fill_height = 4.0\n"));
-  EXPECT_EQ(keys_of(r.text).size(), 48u);  // every key of the table
+  EXPECT_EQ(keys_of(r.text).size(), 49u);  // every key of the table
 }
 
 // ---------------------------------------------------------------------------------------------------

@@ -96,7 +96,8 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   EXPECT_EQ(j.at("contact").at("k_n").get<double>(), 1.25e5);
   EXPECT_EQ(j.at("contact").at("mu_wall").get<double>(), 0.25);
   EXPECT_EQ(j.at("guard").at("max_speed").get<double>(), 12.5);
-  EXPECT_EQ(j.size(), 33u);  // top-level fields incl. the two nested objects
+  EXPECT_EQ(j.size(), 34u);  // top-level fields incl. the two nested objects
+  EXPECT_EQ(j.at("observables_interval").get<double>(), 0.5);
   EXPECT_EQ(j.at("energy_budget").get<bool>(), false);
   EXPECT_EQ(j.at("contact").size(), 8u);
   EXPECT_EQ(j.at("contact").at("tangential").get<std::string>(), "spring");
