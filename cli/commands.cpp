@@ -45,6 +45,17 @@ std::string utc_now() {
   return buf;
 }
 
+// The CPU's model name (/proc/cpuinfo), "" where the system does not say.
+std::string cpu_model() {
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
+      std::string v = line.substr(line.find(':') + 1);
+      return v.substr(std::min(v.size(), v.find_first_not_of(' ')));
+    }
+  return "";
+}
+
 // The process's peak resident set (VmHWM in /proc/self/status), 0 where the system does not say.
 double peak_resident_bytes() {
   std::ifstream status("/proc/self/status");
@@ -312,6 +323,10 @@ int bench_command(const BenchArgs& a) {
   j["started_from"] = start.description;
   j["effects"] = sim.forces().describe() + (spec.config.omega != 0.0 ? ", rotating bottom" : "");
   j["code_revision"] = code_revision();
+  // What the numbers were measured with: the CPU, and the contact batches' instruction set and width.
+  j["cpu"] = cpu_model();
+  j["simd"] = SHEAR3D_SIMD_NAME;
+  j["simd_lanes"] = contact_batch_lanes();
   j["spec"] = spec.source;
   if (!a.record.empty()) io::write_text_atomically(a.record, j.dump(2) + "\n");
   fmt::print("{}\n", j.dump());

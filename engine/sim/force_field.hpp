@@ -33,4 +33,8 @@ class ForceField {
 std::unique_ptr<ForceField> make_force_field(const contact::ContactParams& params, const walls::WallSet& walls,
                                              const Vec3& gravity);
 
+// Contacts per batch in the force loop as built (core/lanes.hpp: 8 with AVX-512, 4 with AVX2, 2 with SSE2),
+// for benchmark records: the code calling it may be built for another instruction set than the physics.
+int contact_batch_lanes();
+
 }  // namespace dem

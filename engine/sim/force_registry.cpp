@@ -51,6 +51,8 @@ const auto kHookeRows = rows_for<HookeNormal>();
 
 }  // namespace
 
+int contact_batch_lanes() { return kLanes; }
+
 std::unique_ptr<ForceField> make_force_field(const ContactParams& c, const walls::WallSet& w, const Vec3& g) {
   const bool damped = c.gamma_n > 0.0;
   const char* tangential = !c.friction()          ? NoTangential::name

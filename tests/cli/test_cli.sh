@@ -113,5 +113,18 @@ printf '[case]\ntitle = "t"\nscenario = "driven_cell"\nexpect = "stable"\nsteps 
 expect hard_bad_spec 2 "$bin" hard "$tmp/bad_case.toml"
 contains hard_bad_spec_says "$tmp/err" "bad_case.toml:8:1: unknown key 'omega_typo'"
 
+# shear3d bench: its JSON says what it was measured with, the CPU and the contact batches' instruction set
+# and width (core/lanes.hpp: 8 lanes with AVX-512, 4 with AVX2, 2 with SSE2), and a rate.
+expect bench 0 "$bin" bench "$spec" --set geometry.split_radius=4 --set geometry.fill_height=2 --steps 100 --repeats 1 --quiet
+if tail -1 "$tmp/out" | python3 -c "
+import json, sys
+j = json.loads(sys.stdin.read())
+lanes = {'avx512': 8, 'avx2': 4, 'sse2': 2}
+cpu = [l.split(':', 1)[1].strip() for l in open('/proc/cpuinfo') if l.startswith('model name')][:1]
+assert j['simd_lanes'] == lanes[j['simd']], (j['simd'], j['simd_lanes'])
+assert j['cpu'] == (cpu[0] if cpu else ''), j['cpu']
+assert j['particle_steps_per_s'] > 0 and j['particles'] > 0
+"; then passes=$((passes + 1)); else echo "FAIL bench JSON: $(tail -1 "$tmp/out" | cut -c1-300)"; fails=$((fails + 1)); fi
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
