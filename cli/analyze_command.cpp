@@ -158,8 +158,7 @@ nlohmann::json steady_json(const analysis::SteadyVerdict& v) {
   nlohmann::json j;
   j["verdict"] = v.verdict;
   j["steady"] = v.verdict == "steady";
-  j["test"] = fmt::format("OLS trend of {} block means over the averaging window, flagged when |t| > {} (t({}), two-sided p = 0.001)",
-                          analysis::kSteadyBlocks, analysis::kSteadyTCritical, analysis::kSteadyBlocks - 2);
+  j["test"] = analysis::steady_test_text();
   for (const auto& t : v.tests) {
     nlohmann::json s = {{"tested", t.tested}, {"samples", t.samples}, {"window", t.window}};
     if (t.tested)
@@ -203,8 +202,9 @@ double analysed(const nlohmann::json& j, const std::string& fit, const std::stri
   return o->contains(key) && o->at(key).is_number() ? o->at(key).get<double>() : NAN;
 }
 
-nlohmann::json analyse_run_file(const std::string& run_file) {
-  const io::RunFileData d = io::read_run_file(run_file);
+nlohmann::json analyse_run_file(const std::string& run_file) { return analyse_run_data(io::read_run_file(run_file), run_file); }
+
+nlohmann::json analyse_run_data(const io::RunFileData& d, const std::string& run_file) {
   const auto cfg = nlohmann::json::parse(d.config_json);
   // H is the fill height the pack was cut at (grain centres <= H), as in the spec; H_s (from the grain
   // volume and the bulk packing fraction) is reported beside it.
@@ -225,7 +225,7 @@ nlohmann::json analyse_run_file(const std::string& run_file) {
   out.update(fit_profiles(d, c, d.surface.omega_err, d.axial.omega_err));
   out["fixed_block_errors"] = fit_errors(fit_profiles(d, c, d.surface.omega_err_fixed, d.axial.omega_err_fixed));
   out["correlation"] = correlation(d);
-  out["steady_state"] = steady_json(steady::check_steady_state(d));
+  out["steady_state"] = steady_json(steady::check_steady_state(d.observables));
   if (!d.target.observable.empty())
     out["target"] = {{"observable", d.target.observable}, {"target", d.target.target}, {"reached", finite_or_null(d.target.reached)},
                      {"met", d.target.met}, {"averaged_time", d.target.averaged_time}};
@@ -233,14 +233,14 @@ nlohmann::json analyse_run_file(const std::string& run_file) {
 }
 
 int analyze_command(const std::string& run_file, const std::string& out_file, const std::string& steady_plot) {
-  const nlohmann::json out = analyse_run_file(run_file);
+  const io::RunFileData d = io::read_run_file(run_file);
+  const nlohmann::json out = analyse_run_data(d, run_file);
   // The one-line verdict on stderr: stdout may be the JSON itself.
   fmt::print(stderr, "{}: steady state: {}\n", run_file, out["steady_state"]["line"].get<std::string>());
   if (!steady_plot.empty()) {
-    const io::RunFileData d = io::read_run_file(run_file);
     const auto cfg = nlohmann::json::parse(d.config_json);
     steady::SteadyPlotInput in{&d, cfg.at("omega").get<double>(), cfg.at("split_radius").get<double>(),
-                               cfg.at("fill_height").get<double>(), steady::check_steady_state(d), run_file};
+                               cfg.at("fill_height").get<double>(), steady::check_steady_state(d.observables), run_file};
     steady::draw_steady_plot(in, steady_plot);
   }
   if (out_file.empty()) fmt::print("{}\n", out.dump(2));

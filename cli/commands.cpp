@@ -31,6 +31,7 @@
 #include "scene/cell_run.hpp"
 #include "sim/domain.hpp"
 #include "spec/cell_spec.hpp"
+#include "steady/steady_check.hpp"
 
 namespace dem::app {
 
@@ -220,7 +221,7 @@ int run_command(const RunArgs& a) {
   io::write_run_file(run_path, result, meta);
   io::write_field_xdmf(run_path);  // after run.h5: it never points at a missing file
   std::filesystem::remove(checkpoint_path);  // the run is complete: nothing left to resume
-  const std::string steady = analyse_run_file(run_path.string())["steady_state"]["line"].get<std::string>();
+  const std::string steady = steady::check_steady_state(result.observables).line();
   log.finish(result, meta.finished_utc, steady);
 
   const auto& pk = result.packing;

@@ -28,7 +28,7 @@ int eta_command(const std::string& plan_path, int jobs, const std::string& argv0
     if (fs::exists(run)) {
       ++done;
       try {
-        const double rate = io::read_run_file(run).particle_steps_per_s;
+        const double rate = io::read_run_speed(run);
         if (rate > 0.0) rates.push_back(rate);
       } catch (const std::exception&) {  // an unreadable run says nothing about the speed
       }

@@ -59,5 +59,7 @@ struct RunFileData {
 // Throws std::runtime_error if the file is not a shear3d run file of this version (a format 1 file: "written
 // by an older shear3d, re-run it").
 RunFileData read_run_file(const std::filesystem::path& path);
+// Only its driven stages' particle-steps/s (the root attribute), for the batch's ETA: no fields read.
+double read_run_speed(const std::filesystem::path& path);
 
 }  // namespace dem::io

@@ -27,12 +27,21 @@ std::vector<double> read_grid(const H5File& f, const std::string& path, std::siz
   return std::move(a.values);
 }
 
+// Opens `path`, refusing a file that is not a run file (`who` names the caller in the error).
+H5File open_run_file(const std::filesystem::path& path, const char* who) {
+  H5File f = H5File::open_read(path);
+  if (!f.has_attribute("/", "format") || f.read_attribute_string("/", "format") != kFormat)
+    throw std::runtime_error(std::string(who) + ": " + path.string() + " is not a " + kFormat + " file");
+  return f;
+}
 }  // namespace
 
+double read_run_speed(const std::filesystem::path& path) {
+  return open_run_file(path, "read_run_speed").read_attribute_double("/", "particle_steps_per_s");
+}
+
 RunFileData read_run_file(const std::filesystem::path& path) {
-  const H5File f = H5File::open_read(path);
-  if (!f.has_attribute("/", "format") || f.read_attribute_string("/", "format") != kFormat)
-    throw std::runtime_error("read_run_file: " + path.string() + " is not a " + kFormat + " file");
+  const H5File f = open_run_file(path, "read_run_file");
   RunFileData d;
   d.format_version = f.read_attribute_int64("/", "format_version");
   if (d.format_version < kFormatVersion)

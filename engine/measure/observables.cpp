@@ -26,9 +26,8 @@ ContactTally tally_contacts(const ParticleStore& p) {
   ContactTally t;
   const std::size_t n = p.n_local();
   if (n < 2) return t;
-  std::vector<Vec3> x(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(n));
   CellGrid grid;
-  grid.build(x, 2.0 * p.max_radius());
+  grid.build(p.x, 2.0 * p.max_radius());  // ghosts, if any, are binned and skipped below
   const auto& cell = grid.cell_of_point();
   for (std::size_t i = 0; i < n; ++i) {
     const int c = cell[i];
@@ -41,7 +40,7 @@ ContactTally tally_contacts(const ParticleStore& p) {
           const int cj = grid.index(jx, jy, jz);
           for (std::uint32_t k = grid.start(cj); k < grid.start(cj + 1); ++k) {
             const std::size_t j = grid.order()[k];
-            if (j <= i) continue;
+            if (j <= i || j >= n) continue;
             const bool frozen_i = i < p.n_frozen, frozen_j = j < p.n_frozen;
             if (frozen_i && frozen_j) continue;
             const double reach = p.radius[i] + p.radius[j];

@@ -68,6 +68,15 @@ SteadyVerdict steady_verdict(std::vector<TrendTest> tests) {
   return v;
 }
 
+std::string steady_test_text() {
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "a least-squares line through %d block means of the averaging window, flagged when |t| of its slope > %.3f "
+                "(t(%d), two-sided p = 0.001)",
+                kSteadyBlocks, kSteadyTCritical, kSteadyBlocks - 2);
+  return buf;
+}
+
 std::string SteadyVerdict::line() const {
   std::string s = verdict;
   const char* sep = ": ";

@@ -47,4 +47,7 @@ struct SteadyVerdict {
 
 SteadyVerdict steady_verdict(std::vector<TrendTest> tests);
 
+// The test in one sentence, from the constants above (analysis.json, REPORT.md).
+std::string steady_test_text();
+
 }  // namespace dem::analysis

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "io/run_file_data.hpp"
+
 namespace dem::app {
 
 struct FigureNumber {
@@ -28,5 +30,7 @@ double analysed(const nlohmann::json& analysis, const std::string& fit, const st
 
 // The analysis of a run (analysis.json's content) from its run file's data (apps/analyze_command.cpp).
 nlohmann::json analyse_run_file(const std::string& run_file);
+// The same from a run file already read (`file` names it in the result).
+nlohmann::json analyse_run_data(const io::RunFileData& d, const std::string& file);
 
 }  // namespace dem::app

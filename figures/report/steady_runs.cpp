@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "analysis/steady_state.hpp"
 #include "io/text_file.hpp"
 
 namespace dem::app {
@@ -41,11 +42,10 @@ SteadyRuns steady_runs(const nlohmann::json& plan) {
   const int n = static_cast<int>(plan.at("runs").size());
   out.summary = {{"runs", n}, {"steady", steady}, {"not_steady", flagged.size()}, {"untested", untested}, {"missing", missing}, {"flagged", flagged}};
   out.markdown = fmt::format(
-      "\n## Steady state\n\nEach run's omega_0(t) and disk torque over its averaging window (run.h5 /observables), tested for a "
-      "trend: a line through 8 block means, flagged when |t| > 5.959 (t(6), two-sided p = 0.001; "
-      "figures/analysis/steady_state.hpp). Each run's time series are drawn in RUN/steady.png.\n\n"
+      "\n## Steady state\n\nEach run's omega_0(t) and disk torque (run.h5 /observables) tested for a trend: {} "
+      "(figures/analysis/steady_state.hpp). Each run's time series are drawn in RUN/steady.png.\n\n"
       "{} of {} runs steady, {} not steady, {} untested{}.\n",
-      steady, n, flagged.size(), untested, missing ? fmt::format(", {} not analysed", missing) : "");
+      analysis::steady_test_text(), steady, n, flagged.size(), untested, missing ? fmt::format(", {} not analysed", missing) : "");
   if (!flagged.empty())
     out.markdown += "\n| H/R_s | realisation | run | verdict and trends |\n|---|---|---|---|\n" + rows +
                     "\nTheir numbers are in the figures as they are: a flagged run's averages still carry its drift.\n";

@@ -6,15 +6,14 @@
 
 namespace dem::steady {
 
-analysis::SteadyVerdict check_steady_state(const io::RunFileData& d) {
-  const auto& s = d.observables;
+analysis::SteadyVerdict check_steady_state(const measure::ObservableSeries& s) {
   std::vector<analysis::TrendTest> tests;
   for (const char* name : {"omega_0", "drive_torque"}) {
     const measure::ObservableColumn* c = s.find(name);
     if (!c || !std::isfinite(s.average_start_time) || !std::isfinite(s.average_end_time)) {
       analysis::TrendTest t;
       t.name = name;
-      t.reason = "no time series in the run file (output.observables_interval = 0, or written before they were recorded)";
+      t.reason = "no time series recorded (output.observables_interval = 0, or a run file written before they were)";
       tests.push_back(t);
       continue;
     }

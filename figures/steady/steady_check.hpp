@@ -3,12 +3,12 @@
 #pragma once
 
 #include "analysis/steady_state.hpp"
-#include "io/run_file_data.hpp"
+#include "measure/observable_series.hpp"
 
 namespace dem::steady {
 
 // omega_0's blocks are ratios of sums (weighted by its moment sum m r^2), as the field's omega_0 is. A
 // run without a series is "untested", its reason said.
-analysis::SteadyVerdict check_steady_state(const io::RunFileData& d);
+analysis::SteadyVerdict check_steady_state(const measure::ObservableSeries& s);
 
 }  // namespace dem::steady

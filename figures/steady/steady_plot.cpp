@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double value(const measure::ObservableSeries& s, const char* name, std::size_t row, std::size_t col = 0) {
-  const measure::ObservableColumn* c = s.find(name);
+// Sample `row`'s entry `col` of an observable, NaN where the run did not record it.
+double value(const measure::ObservableColumn* c, std::size_t row, std::size_t col = 0) {
   return c && col < c->width ? c->values[row * c->width + col] : NAN;
 }
 
@@ -47,11 +47,19 @@ void draw_steady_plot(const SteadyPlotInput& in, const fs::path& png) {
               "overlaps delta/d"};
   t.columns = {"t", "omega_0", "surface_omega_0.5Rs", "surface_omega_1Rs", "surface_omega_1.2Rs", "drive_torque",
                "ke_translational", "ke_rotational", "coordination", "contacts", "overlap_mean", "overlap_max"};
+  const auto* w0 = s.find("omega_0");
+  const auto* ring = s.find("surface_omega");
+  const auto* torque = s.find("drive_torque");
+  const auto* ke_t = s.find("ke_translational");
+  const auto* ke_r = s.find("ke_rotational");
+  const auto* z = s.find("coordination");
+  const auto* contacts = s.find("contacts");
+  const auto* mean = s.find("overlap_mean");
+  const auto* max = s.find("overlap_max");
   for (std::size_t k = 0; k < s.samples(); ++k)
-    t.add({s.time[k] - t0, value(s, "omega_0", k) / in.omega, value(s, "surface_omega", k, 0) / in.omega,
-           value(s, "surface_omega", k, 1) / in.omega, value(s, "surface_omega", k, 2) / in.omega, value(s, "drive_torque", k),
-           value(s, "ke_translational", k) / mobile, value(s, "ke_rotational", k) / mobile, value(s, "coordination", k),
-           value(s, "contacts", k), value(s, "overlap_mean", k), value(s, "overlap_max", k)});
+    t.add({s.time[k] - t0, value(w0, k) / in.omega, value(ring, k, 0) / in.omega, value(ring, k, 1) / in.omega,
+           value(ring, k, 2) / in.omega, value(torque, k), value(ke_t, k) / mobile, value(ke_r, k) / mobile, value(z, k),
+           value(contacts, k), value(mean, k), value(max, k)});
   fs::path csv = png;
   csv.replace_extension(".csv");
   io::write_text_atomically(csv, plot::to_csv(t));

@@ -131,20 +131,20 @@ io::RunFileData run_with_torque_drift(double drift, const std::string& name) {
 
 TEST(SteadyState, ARunFileWithATrendIsFlaggedAndAFlatOneIsNot) {
   // Torque noise 5 m g d over 160 window samples: a drift of 40 is about 20 standard errors of the mean.
-  const analysis::SteadyVerdict trend = steady::check_steady_state(run_with_torque_drift(40.0, "trend"));
+  const analysis::SteadyVerdict trend = steady::check_steady_state(run_with_torque_drift(40.0, "trend").observables);
   EXPECT_EQ(trend.verdict, "not steady");
   ASSERT_EQ(trend.tests.size(), 2u);
   EXPECT_FALSE(trend.tests[0].flagged);  // omega_0
   EXPECT_TRUE(trend.tests[1].flagged);   // the torque
   EXPECT_NEAR(trend.tests[1].drift, 40.0, 15.0);
   EXPECT_EQ(trend.tests[1].samples, 160u);  // only the averaging window's
-  const analysis::SteadyVerdict flat = steady::check_steady_state(run_with_torque_drift(0.0, "flat"));
+  const analysis::SteadyVerdict flat = steady::check_steady_state(run_with_torque_drift(0.0, "flat").observables);
   EXPECT_EQ(flat.verdict, "steady") << flat.line();
   EXPECT_NE(flat.line().find("drive_torque trend t = "), std::string::npos);
   // No series at all: untested, with the reason.
   io::RunFileData none = run_with_torque_drift(0.0, "none");
   none.observables = {};
-  const analysis::SteadyVerdict untested = steady::check_steady_state(none);
+  const analysis::SteadyVerdict untested = steady::check_steady_state(none.observables);
   EXPECT_EQ(untested.verdict, "untested");
   EXPECT_NE(untested.line().find("no time series"), std::string::npos);
 }
