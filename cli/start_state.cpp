@@ -26,14 +26,19 @@ scene::CellConfig pack_config(const spec::ResolvedSpec& spec) {
 
 // A cell checkpoint (a pack, a run's final state, a mid-run checkpoint) as a start: continued bit for bit.
 // A file from elsewhere (`foreign`) gets its neighbour list rebuilt with this run's skin (histories kept
-// by grain id), and an incompatible contact-history setting is bad input.
+// by grain id), and an incompatible contact-history setting is bad input. The start makes one
+// simulation, taking the checkpoint's grains and freeing the rest of it (a copy would double the
+// memory of the start: the paper's cell is 1.7e5 grains).
 scene::CellStart start_from(std::shared_ptr<scene::CellCheckpoint> k, bool foreign, const std::string& file) {
   scene::CellStart s;
   s.settled = k->settle;
-  s.make = [k, foreign, file](const SimulationParams& params) {
+  s.make = [k, foreign, file](const SimulationParams& params) mutable {
+    if (!k) throw std::logic_error("a start from a file makes one simulation");
+    SimulationState state = std::move(k->sim);
+    k.reset();
     try {
-      Simulation sim(k->sim, params);
-      if (foreign) sim.reset_particles(sim.particles());
+      Simulation sim(std::move(state), params);
+      if (foreign) sim.relist_particles();
       return sim;
     } catch (const std::invalid_argument& e) {
       throw InputError("initial.file '" + file + "': its contact state does not fit this spec (friction on/off?): " + e.what());
@@ -134,7 +139,12 @@ RunStart load_start(const spec::ResolvedSpec& spec, const std::filesystem::path&
       check_fits_cell(*store, spec.config, init.file);
       scene::CellStart s;
       s.settle = true;  // a packing made elsewhere may still be moving, or be settled under another law
-      s.make = [store](const SimulationParams& params) { return Simulation(*store, params); };
+      s.make = [store](const SimulationParams& params) mutable {
+        if (!store) throw std::logic_error("a start from a file makes one simulation");
+        ParticleStore grains = std::move(*store);
+        store.reset();
+        return Simulation(std::move(grains), params);
+      };
       out.start = std::move(s);
       out.description = "lammps " + init.file;
       return out;

@@ -135,6 +135,12 @@ void Simulation::reset_particles(ParticleStore particles) {
   // that travel in the store: trimming a pack must not relax its friction springs.
   const auto history = neighbors_.harvest_history(p_);
   p_ = std::move(particles);
+  restart_lists(history);
+}
+
+void Simulation::relist_particles() { restart_lists(neighbors_.harvest_history(p_)); }
+
+void Simulation::restart_lists(const std::vector<HistoryEntry>& history) {
   p_.strip_ghosts();  // a store derived from particles() of a distributed run
   hold_rotating_grains();
   neighbors_ = NeighborList(params_.skin, forces_->has_history());

@@ -82,6 +82,9 @@ class Simulation {
   // Replaces the grain set (e.g. after trimming); forces and lists are recomputed, contact histories
   // of the grains that remain are kept.
   void reset_particles(ParticleStore particles);
+  // The same for the grains it holds: lists rebuilt with this simulation's skin (a state made elsewhere),
+  // forces recomputed, histories kept. No copy of the grains is made.
+  void relist_particles();
 
   // The grains this process holds: all of them in a serial run; distributed, the owned grains followed
   // by ghosts (ParticleStore::n_ghost).
@@ -117,6 +120,7 @@ class Simulation {
   void prepare(const std::vector<HistoryEntry>* history = nullptr);  // new grain set: list, prime forces
   void hold_rotating_grains();
   void relist();              // sort, list, keep histories and forces
+  void restart_lists(const std::vector<HistoryEntry>& history);  // after the grain set changed
   void rebuild();
   void sort_by_cell();
   void run_distributed(long n_steps);

@@ -84,6 +84,26 @@ TEST(Restart, RestartingFromParticlesAloneIsNotBitwise) {
   EXPECT_FALSE(same_bits(original.particles().x, from_particles.particles().x));
 }
 
+TEST(Restart, RelistingInPlaceIsResettingToACopy) {
+  // relist_particles() (a start from a file made elsewhere: this run's skin) does what
+  // reset_particles(copy of the grains) did, without the copy: the same lists, histories and bits.
+  const scene::CellConfig c = small_driven_cell();
+  Simulation a = scene::build_cell(c);
+  a.start_drive(c.omega);
+  a.run(3000);
+  SimulationParams wider = scene::simulation_params(c);
+  wider.skin = 0.3;
+  Simulation in_place(a.capture(), wider), from_copy(a.capture(), wider);
+  in_place.relist_particles();
+  from_copy.reset_particles(ParticleStore(from_copy.particles()));
+  EXPECT_EQ(in_place.neighbors().size(), from_copy.neighbors().size());
+  EXPECT_GT(in_place.neighbors().size(), a.neighbors().size());  // the wider skin took effect
+  in_place.run(2000);
+  from_copy.run(2000);
+  test::expect_same_store(in_place.particles(), from_copy.particles());
+  EXPECT_TRUE(same_bits(in_place.capture().neighbors.shear, from_copy.capture().neighbors.shear));
+}
+
 TEST(Restart, InconsistentStateIsRejected) {
   const scene::CellConfig c = small_driven_cell();
   Simulation sim = scene::build_cell(c);
