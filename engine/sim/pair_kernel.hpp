@@ -91,13 +91,73 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
   return n;
 }
 
+// Both grains' state of a contact (of W contacts in lanes), as pass 2 gathers it.
+template <class T>
+struct PairState {
+  Vec3T<T> xa, xb, va, vb, wa, wb, shear;
+  T ra, rb, inv_ma, inv_mb;
+};
+
+// What pass 2 scatters: the force on a, both torques, the new history, and the overlap for the stats.
+template <class T>
+struct PairResult {
+  Vec3T<T> force, torque_a, torque_b;
+  T overlap_ratio;
+};
+
+// The kinematics of a contact and its law (s.shear is updated in place). The same IEEE operations for
+// T = double and in every lane of T = Lanes.
+template <class T, class Law, class Tally>
+[[gnu::always_inline]] inline PairResult<T> evaluate_pair(const Law& law, PairState<T>& s, double dt, Tally* tally) {
+  constexpr bool kTangential = Law::tangential_type::active;
+  const Vec3T<T> dx = s.xa - s.xb;
+  const T r = sqrt_of(norm2(dx));
+  const T reach = s.ra + s.rb;  // the mean diameter (d_a + d_b) / 2
+  contact::PairKinematics<T> kin;
+  const T inv_r = 1.0 / r;
+  kin.n = dx * inv_r;
+  kin.overlap = reach - r;
+  kin.overlap_ratio = kin.overlap / reach;
+  kin.m_eff = 1.0 / (s.inv_ma + s.inv_mb);  // = m_mobile against a frozen grain
+  const Vec3T<T> v_rel = s.va - s.vb;
+  kin.v_n = dot(v_rel, kin.n);
+  // Lever arms to the contact point, taken on the plane where the two spheres intersect:
+  // a_a = (r^2 + R_a^2 - R_b^2) / 2r, a_a + a_b = r, so the pair exerts no net torque and total
+  // angular momentum is conserved exactly.
+  T arm_a{}, arm_b{};
+  if constexpr (kTangential) {
+    arm_a = 0.5 * (r + (s.ra * s.ra - s.rb * s.rb) * inv_r);
+    arm_b = r - arm_a;
+    const Vec3T<T> spin = arm_a * s.wa + arm_b * s.wb;
+    kin.v_t = v_rel - kin.v_n * kin.n - cross(spin, kin.n);
+  }
+  const contact::ContactForce<T> cf = law.evaluate(kin, s.shear, dt, tally);
+  PairResult<T> out;
+  out.force = cf.force;
+  out.overlap_ratio = kin.overlap_ratio;
+  // Torque of F_t applied at the contact point: -a_a n x F_t on a, -a_b n x F_t on b.
+  if constexpr (kTangential) {
+    const Vec3T<T> nxf = cross(kin.n, cf.tangential);
+    out.torque_a = arm_a * nxf;
+    out.torque_b = arm_b * nxf;
+  }
+  return out;
+}
+
 // Pass 2 for the contacts pass 1 found. Torques only with a tangential law, histories only with one.
 // With a ContactEnergy tally (T = double only) the contacts' energy flows are added to it.
+//
+// In lanes, contacts go in chunks of kChunk batches, each chunk in three loops: gather every batch's
+// state, evaluate every batch, scatter every batch. The evaluations of a chunk depend on nothing but
+// their own gathered state, so the processor overlaps one batch's chain of divisions and square roots
+// with the next ones' instead of waiting for each before its scatter; a chunk's state (kChunk W
+// contacts) stays in L1. Forces are still summed contact by contact in list order.
 template <class T, class Law, class Tally = contact::NoEnergyTally>
 void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
                     std::size_t n_contacts, double dt, ContactStats& stats, Tally* tally = nullptr) {
   static_assert(!Tally::active || std::is_same_v<T, double>, "energy tallies are one contact at a time");
   constexpr int W = lanes::count<T>;
+  constexpr int kChunk = std::is_same_v<T, double> ? 1 : 8;
   constexpr bool kTangential = Law::tangential_type::active;
   const std::uint32_t* __restrict first = nl.first().data();
   const std::uint32_t* __restrict second = nl.second().data();
@@ -110,75 +170,60 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
   Vec3* __restrict f = p.f.data();
   Vec3* __restrict t = p.t.data();
   ContactStats local;  // kept in registers: stats may alias nothing in the loop
-  for (std::size_t c0 = 0; c0 < n_contacts; c0 += W) {
-    const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
-    std::uint32_t ka[W], ia[W], ib[W];
-    Vec3T<T> xa, xb, va, vb, wa, wb, shear;
-    T ra, rb, inv_ma, inv_mb;
-    for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
-      const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
-      ka[j] = contacts.pair[c];
-      ia[j] = first[ka[j]];
-      ib[j] = second[ka[j]];
-      lanes::set(xa, j, x[ia[j]]);
-      lanes::set(xb, j, x[ib[j]]);
-      lanes::set(va, j, v[ia[j]]);
-      lanes::set(vb, j, v[ib[j]]);
-      lanes::set(ra, j, radius[ia[j]]);
-      lanes::set(rb, j, radius[ib[j]]);
-      lanes::set(inv_ma, j, inv_mass[ia[j]]);
-      lanes::set(inv_mb, j, inv_mass[ib[j]]);
-      if constexpr (kTangential) {
-        lanes::set(wa, j, w[ia[j]]);
-        lanes::set(wb, j, w[ib[j]]);
+  std::uint32_t ka[kChunk][W], ia[kChunk][W], ib[kChunk][W];
+  PairState<T> state[kChunk];
+  PairResult<T> result[kChunk];
+  constexpr std::size_t kPerChunk = static_cast<std::size_t>(W) * kChunk;
+  for (std::size_t chunk0 = 0; chunk0 < n_contacts; chunk0 += kPerChunk) {
+    const std::size_t in_chunk = std::min(kPerChunk, n_contacts - chunk0);
+    const int batches = static_cast<int>((in_chunk + W - 1) / W);
+    for (int b = 0; b < batches; ++b) {
+      const std::size_t c0 = chunk0 + static_cast<std::size_t>(b) * W;
+      const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
+      PairState<T>& s = state[b];
+      for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
+        const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
+        const std::uint32_t k = contacts.pair[c], i = first[k], m = second[k];
+        ka[b][j] = k;
+        ia[b][j] = i;
+        ib[b][j] = m;
+        lanes::set(s.xa, j, x[i]);
+        lanes::set(s.xb, j, x[m]);
+        lanes::set(s.va, j, v[i]);
+        lanes::set(s.vb, j, v[m]);
+        lanes::set(s.ra, j, radius[i]);
+        lanes::set(s.rb, j, radius[m]);
+        lanes::set(s.inv_ma, j, inv_mass[i]);
+        lanes::set(s.inv_mb, j, inv_mass[m]);
+        if constexpr (kTangential) {
+          lanes::set(s.wa, j, w[i]);
+          lanes::set(s.wb, j, w[m]);
+        }
+        if constexpr (Law::has_history) lanes::set(s.shear, j, history[k]);
       }
-      if constexpr (Law::has_history) lanes::set(shear, j, history[ka[j]]);
     }
-    const Vec3T<T> dx = xa - xb;
-    const T r = sqrt_of(norm2(dx));
-    const T reach = ra + rb;  // the mean diameter (d_a + d_b) / 2
-    contact::PairKinematics<T> kin;
-    const T inv_r = 1.0 / r;
-    kin.n = dx * inv_r;
-    kin.overlap = reach - r;
-    kin.overlap_ratio = kin.overlap / reach;
-    kin.m_eff = 1.0 / (inv_ma + inv_mb);  // = m_mobile against a frozen grain
-    const Vec3T<T> v_rel = va - vb;
-    kin.v_n = dot(v_rel, kin.n);
-    // Lever arms to the contact point, taken on the plane where the two spheres intersect:
-    // a_a = (r^2 + R_a^2 - R_b^2) / 2r, a_a + a_b = r, so the pair exerts no net torque and total
-    // angular momentum is conserved exactly.
-    T arm_a{}, arm_b{};
-    if constexpr (kTangential) {
-      arm_a = 0.5 * (r + (ra * ra - rb * rb) * inv_r);
-      arm_b = r - arm_a;
-      const Vec3T<T> spin = arm_a * wa + arm_b * wb;
-      kin.v_t = v_rel - kin.v_n * kin.n - cross(spin, kin.n);
-    }
-    const contact::ContactForce<T> cf = law.evaluate(kin, shear, dt, tally);
-    // Torque of F_t applied at the contact point: -a_a n x F_t on a, -a_b n x F_t on b.
-    Vec3T<T> torque_a, torque_b;
-    if constexpr (kTangential) {
-      const Vec3T<T> nxf = cross(kin.n, cf.tangential);
-      torque_a = arm_a * nxf;
-      torque_b = arm_b * nxf;
-    }
-    auto apply = [&](int j) __attribute__((always_inline)) {
-      const Vec3 force = lanes::get(cf.force, j);
-      f[ia[j]] += force;
-      f[ib[j]] -= force;
-      if constexpr (kTangential) {
-        t[ia[j]] -= lanes::get(torque_a, j);
-        t[ib[j]] -= lanes::get(torque_b, j);
-      }
-      if constexpr (Law::has_history) history[ka[j]] = lanes::get(shear, j);
-      local.note(lanes::get(kin.overlap_ratio, j), ia[j], ib[j], -1);
-    };
-    if (live == W) {
+    for (int b = 0; b < batches; ++b) result[b] = evaluate_pair<T>(law, state[b], dt, tally);
+    for (int b = 0; b < batches; ++b) {
+      const std::size_t c0 = chunk0 + static_cast<std::size_t>(b) * W;
+      const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
+      const PairResult<T>& out = result[b];
+      auto apply = [&](int j) __attribute__((always_inline)) {
+        const Vec3 force = lanes::get(out.force, j);
+        f[ia[b][j]] += force;
+        f[ib[b][j]] -= force;
+        if constexpr (kTangential) {
+          t[ia[b][j]] -= lanes::get(out.torque_a, j);
+          t[ib[b][j]] -= lanes::get(out.torque_b, j);
+        }
+        if constexpr (Law::has_history) history[ka[b][j]] = lanes::get(state[b].shear, j);
+        local.note(lanes::get(out.overlap_ratio, j), ia[b][j], ib[b][j], -1);
+      };
+      if (live == W) {
 #pragma GCC unroll 8
-      for (int j = 0; j < W; ++j) apply(j);
-    } else {
-      for (int j = 0; j < live; ++j) apply(j);
+        for (int j = 0; j < W; ++j) apply(j);
+      } else {
+        for (int j = 0; j < live; ++j) apply(j);
+      }
     }
   }
   local.contacts = static_cast<long>(n_contacts);
