@@ -130,6 +130,46 @@ TEST(PairKernel, TangentialLawLanesEqualSingleContacts) {
   }
 }
 
+// The whole force field, walls included: without an energy tally it evaluates grain-grain and
+// grain-wall contacts in lanes, with one it evaluates them one at a time. Several steps of the driven
+// pack for each friction setting (some 60 of its grains touch the cylinder wall at each step),
+// compared bit for bit: forces, torques, wall histories and the stats.
+TEST(PairKernel, WallContactsInLanesEqualOneByOne) {
+  const Simulation& sim = driven_pack();
+  for (const double gamma_t : {0.0, 20.0}) {
+    ContactParams c = kParams;
+    c.gamma_t = gamma_t;
+    c.mu_wall = 0.3;  // another coefficient than the grains'
+    const auto field = make_force_field(c, sim.params().walls, sim.params().gravity);
+    ParticleStore p1 = sim.particles(), p2 = sim.particles();
+    NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
+    nl1.restore(sim.neighbors().state());
+    nl2.restore(sim.neighbors().state());
+    ContactStats c1, c2;
+    contact::ContactEnergy tally;
+    long wall_contacts = 0;
+    for (int step = 0; step < 5; ++step) {
+      c1.reset();
+      c2.reset();
+      field->compute(p1, nl1, 1e-4, c1, &tally);  // one contact at a time
+      field->compute(p2, nl2, 1e-4, c2, nullptr);  // in lanes
+      EXPECT_TRUE(same_bits(c1.max_overlap_ratio, c2.max_overlap_ratio));
+      EXPECT_EQ(c1.a, c2.a);
+      EXPECT_EQ(c1.wall, c2.wall);
+      for (std::size_t i = 0; i < p1.size(); ++i) {
+        ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << "force on grain " << i << " at step " << step;
+        ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << "torque on grain " << i << " at step " << step;
+      }
+      for (std::size_t slot = 0; slot < p1.wall_shear.size(); ++slot)
+        for (std::size_t i = 0; i < p1.size(); ++i) {
+          ASSERT_TRUE(same_bits(p1.wall_shear[slot][i], p2.wall_shear[slot][i])) << "wall " << slot << ", grain " << i;
+          wall_contacts += norm2(p1.wall_shear[slot][i]) > 0.0;
+        }
+    }
+    EXPECT_GT(wall_contacts, 5 * 40) << "the pack must press on its wall";
+  }
+}
+
 // A batch that is not full: one to five contacts, so the spare lanes of the last batch repeat a
 // contact that must not be applied twice. Compared with the closed form of a Hookean overlap.
 TEST(PairKernel, PartialBatchesApplyEachContactOnce) {
