@@ -1,5 +1,6 @@
 // The step's force loop for one ContactLaw composition: gravity, grain pairs from the Verlet list (in
-// batches, sim/pair_kernel.hpp), then each wall. Everything a composition leaves out is removed at compile time.
+// batches, sim/pair_kernel.hpp), then each wall (in batches, sim/wall_kernel.hpp). Everything a
+// composition leaves out is removed at compile time.
 #pragma once
 
 #include <string>
@@ -8,6 +9,7 @@
 #include "contact/contact_law.hpp"
 #include "sim/force_field.hpp"
 #include "sim/pair_kernel.hpp"
+#include "sim/wall_kernel.hpp"
 
 namespace dem {
 
@@ -51,8 +53,9 @@ class ForceFieldImpl final : public ForceField {
   template <class Wall>
   void wall_forces(ParticleStore& p, const Wall& wall, int slot, double dt, ContactStats& stats,
                    contact::ContactEnergy* energy) const {
-    if (energy) wall_forces_one_by_one(p, wall, slot, dt, stats, energy);
-    else wall_forces_in_lanes(p, wall, slot, dt, stats);
+    const auto& candidates = wall_candidates_[static_cast<std::size_t>(slot)];
+    if (energy) dem::wall_forces<double>(wall_law_, p, wall, slot, candidates, dt, stats, wall_touching_, energy);
+    else dem::wall_forces<Lanes>(wall_law_, p, wall, slot, candidates, dt, stats, wall_touching_);
   }
 
   // The mobile grains that may touch each wall before the list is next rebuilt. Until then no grain
@@ -73,93 +76,6 @@ class ForceFieldImpl final : public ForceField {
     candidates_of_ = nl.generation();
     candidates_size_ = p.size();
   }
-
-  // Grain-wall contacts one at a time (the reference, and with an energy tally).
-  template <class Wall>
-  void wall_forces_one_by_one(ParticleStore& p, const Wall& wall, int slot, double dt, ContactStats& stats,
-                              contact::ContactEnergy* energy) const {
-    Vec3 no_history{};
-    for (const std::uint32_t i : wall_candidates_[static_cast<std::size_t>(slot)]) {
-      contact::PairKinematics<double> kin;
-      if (!wall.touches(p.x[i], p.radius[i], kin.n, kin.overlap)) {
-        if constexpr (Law::has_history) p.wall_shear[static_cast<std::size_t>(slot)][i] = Vec3{};
-        continue;
-      }
-      kin.overlap_ratio = kin.overlap / (2.0 * p.radius[i]);  // wall radius -> infinity: d = d_i
-      kin.m_eff = p.mass[i];             // wall mass -> infinity: m_eff = m_i
-      kin.v_n = dot(p.v[i], kin.n);
-      // The contact point lies on the wall surface, at R_i - delta from the centre.
-      const double arm = p.radius[i] - kin.overlap;
-      if constexpr (Law::tangential_type::active)
-        kin.v_t = p.v[i] - kin.v_n * kin.n - arm * cross(p.w[i], kin.n);
-      Vec3& shear = [&]() -> Vec3& {
-        if constexpr (Law::has_history) return p.wall_shear[static_cast<std::size_t>(slot)][i];
-        else return no_history;
-      }();
-      const contact::ContactForce<double> cf =
-          energy ? wall_law_.evaluate(kin, shear, dt, energy) : wall_law_.evaluate(kin, shear, dt);
-      p.f[i] += cf.force;
-      if constexpr (Law::tangential_type::active) p.t[i] -= arm * cross(kin.n, cf.tangential);
-      (void)arm;
-      stats.note(kin.overlap_ratio, i, 0, slot);
-    }
-  }
-
-  // The same in lanes, with the same IEEE operations per contact as wall_forces_one_by_one: which
-  // candidates touch (and their normals and overlaps) one by one, then the touching ones' law kLanes at
-  // a time. Each grain meets a wall once, so the order of the scatters changes no sum.
-  template <class Wall>
-  void wall_forces_in_lanes(ParticleStore& p, const Wall& wall, int slot, double dt, ContactStats& stats) const {
-    constexpr int W = kLanes;
-    constexpr bool kTangential = Law::tangential_type::active;
-    auto& touching = wall_touching_;
-    touching.clear();
-    for (const std::uint32_t i : wall_candidates_[static_cast<std::size_t>(slot)]) {
-      WallTouch c{i, {}, 0.0};
-      if (wall.touches(p.x[i], p.radius[i], c.n, c.overlap)) touching.push_back(c);
-      else if constexpr (Law::has_history) p.wall_shear[static_cast<std::size_t>(slot)][i] = Vec3{};
-    }
-    Vec3* history = Law::has_history ? p.wall_shear[static_cast<std::size_t>(slot)].data() : nullptr;
-    for (std::size_t c0 = 0; c0 < touching.size(); c0 += W) {
-      const int live = static_cast<int>(std::min<std::size_t>(W, touching.size() - c0));
-      std::uint32_t ia[W];
-      contact::PairKinematics<Lanes> kin;
-      Vec3T<Lanes> v, w, shear;
-      Lanes radius, mass;
-      for (int j = 0; j < W; ++j) {  // spare lanes repeat the last contact
-        const WallTouch& c = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))];
-        ia[j] = c.i;
-        lanes::set(kin.n, j, c.n);
-        kin.overlap[j] = c.overlap;
-        radius[j] = p.radius[c.i];
-        mass[j] = p.mass[c.i];
-        lanes::set(v, j, p.v[c.i]);
-        if constexpr (kTangential) lanes::set(w, j, p.w[c.i]);
-        if constexpr (Law::has_history) lanes::set(shear, j, history[c.i]);
-      }
-      kin.overlap_ratio = kin.overlap / (2.0 * radius);  // wall radius -> infinity: d = d_i
-      kin.m_eff = mass;                                 // wall mass -> infinity: m_eff = m_i
-      kin.v_n = dot(v, kin.n);
-      const Lanes arm = radius - kin.overlap;  // the contact point lies on the wall surface
-      if constexpr (kTangential) kin.v_t = v - kin.v_n * kin.n - arm * cross(w, kin.n);
-      const contact::ContactForce<Lanes> cf = wall_law_.evaluate(kin, shear, dt);
-      Vec3T<Lanes> torque;
-      if constexpr (kTangential) torque = arm * cross(kin.n, cf.tangential);
-      for (int j = 0; j < live; ++j) {
-        const std::uint32_t i = ia[j];
-        p.f[i] += lanes::get(cf.force, j);
-        if constexpr (kTangential) p.t[i] -= lanes::get(torque, j);
-        if constexpr (Law::has_history) history[i] = lanes::get(shear, j);
-        stats.note(kin.overlap_ratio[j], i, 0, slot);
-      }
-    }
-  }
-
-  struct WallTouch {
-    std::uint32_t i;
-    Vec3 n;
-    double overlap;
-  };
 
   Law pair_law_, wall_law_;
   // Scratch and caches of the step loop (one simulation per force field): the step's contacts, and the

@@ -121,8 +121,11 @@ TEST_F(IoTest, FinalStateSidecarMatchesItsOneFrame) {
   // A HyperSlab selects frame 0 of [1][4][3] as a 4 x 3 array.
   std::vector<xmlNode*> items;
   all_named(x.root(), "DataItem", items);
-  for (xmlNode* item : items)
-    if (attr(item, "ItemType") == "HyperSlab") EXPECT_EQ(dims_of(attr(item, "Dimensions")), (std::vector<hsize_t>{4, 3}));
+  for (xmlNode* item : items) {
+    if (attr(item, "ItemType") == "HyperSlab") {
+      EXPECT_EQ(dims_of(attr(item, "Dimensions")), (std::vector<hsize_t>{4, 3}));
+    }
+  }
 }
 
 TEST_F(IoTest, FieldSidecarIsARectilinearGridOfTheRunFilesFields) {

@@ -1,0 +1,102 @@
+// Grain-wall contact forces of one ContactLaw composition, for the candidates of one wall: which of
+// them touch (the wall's own test, one by one, giving the normal and the overlap), then the law for
+// the touching ones — T = Lanes: kLanes contacts per batch, gathered, evaluated once, scattered;
+// T = double: one at a time (the reference, and with an energy tally). The same IEEE operations per
+// contact either way (evaluate_wall), and each grain meets a wall once, so the order of the scatters
+// changes no sum: both give the same bits; tests check it.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "core/lanes.hpp"
+#include "particles/particle_store.hpp"
+#include "sim/contact_stats.hpp"
+#include "sim/pair_kernel.hpp"
+
+namespace dem {
+
+// A candidate that touches the wall: the grain, the wall's normal (towards the grain) and the overlap.
+struct WallTouch {
+  std::uint32_t i;
+  Vec3 n;
+  double overlap;
+};
+
+// A grain's state against the wall (of W contacts in lanes), and what the contact gives it.
+template <class T>
+struct WallState {
+  Vec3T<T> n, v, w, shear;
+  T overlap, radius, mass;
+};
+template <class T>
+struct WallResult {
+  Vec3T<T> force, torque;  // the torque is subtracted from the grain's
+  T overlap_ratio;
+};
+
+// A wall is a grain of infinite radius and mass: d = d_i and m_eff = m_i; the contact point lies on the
+// wall surface, at R_i - delta from the centre. s.shear is updated in place.
+template <class T, class Law, class Tally>
+[[gnu::always_inline]] inline WallResult<T> evaluate_wall(const Law& law, WallState<T>& s, double dt, Tally* tally) {
+  contact::PairKinematics<T> kin;
+  kin.n = s.n;
+  kin.overlap = s.overlap;
+  kin.overlap_ratio = s.overlap / (2.0 * s.radius);
+  kin.m_eff = s.mass;
+  kin.v_n = dot(s.v, kin.n);
+  const T arm = s.radius - s.overlap;
+  if constexpr (Law::tangential_type::active) kin.v_t = s.v - kin.v_n * kin.n - arm * cross(s.w, kin.n);
+  const contact::ContactForce<T> cf = law.evaluate(kin, s.shear, dt, tally);
+  WallResult<T> out;
+  out.force = cf.force;
+  out.overlap_ratio = kin.overlap_ratio;
+  if constexpr (Law::tangential_type::active) out.torque = arm * cross(kin.n, cf.tangential);
+  return out;
+}
+
+// One wall's contacts among `candidates` (mobile grains that may touch it); a candidate that does not
+// touch loses its wall history. `touching` is scratch. slot: the wall's history column and its
+// number in the stats.
+template <class T, class Law, class Wall, class Tally = contact::NoEnergyTally>
+void wall_forces(const Law& law, ParticleStore& p, const Wall& wall, int slot, const std::vector<std::uint32_t>& candidates,
+                 double dt, ContactStats& stats, std::vector<WallTouch>& touching, Tally* tally = nullptr) {
+  static_assert(!Tally::active || std::is_same_v<T, double>, "energy tallies are one contact at a time");
+  constexpr int W = lanes::count<T>;
+  Vec3* history = Law::has_history ? p.wall_shear[static_cast<std::size_t>(slot)].data() : nullptr;
+  touching.clear();
+  for (const std::uint32_t i : candidates) {
+    WallTouch c{i, {}, 0.0};
+    if (wall.touches(p.x[i], p.radius[i], c.n, c.overlap)) touching.push_back(c);
+    else if constexpr (Law::has_history) history[i] = Vec3{};
+  }
+  for (std::size_t c0 = 0; c0 < touching.size(); c0 += W) {
+    const int live = static_cast<int>(std::min<std::size_t>(W, touching.size() - c0));
+    std::uint32_t grain[W];
+    WallState<T> s;
+    for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
+      const WallTouch& c = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))];
+      grain[j] = c.i;
+      lanes::set(s.n, j, c.n);
+      lanes::set(s.overlap, j, c.overlap);
+      lanes::set(s.radius, j, p.radius[c.i]);
+      lanes::set(s.mass, j, p.mass[c.i]);
+      lanes::set(s.v, j, p.v[c.i]);
+      if constexpr (Law::tangential_type::active) lanes::set(s.w, j, p.w[c.i]);
+      if constexpr (Law::has_history) lanes::set(s.shear, j, history[c.i]);
+    }
+    const WallResult<T> out = evaluate_wall<T>(law, s, dt, tally);
+    for (int j = 0; j < live; ++j) {
+      const std::uint32_t i = grain[j];
+      p.f[i] += lanes::get(out.force, j);
+      if constexpr (Law::tangential_type::active) p.t[i] -= lanes::get(out.torque, j);
+      if constexpr (Law::has_history) history[i] = lanes::get(s.shear, j);
+      stats.note(lanes::get(out.overlap_ratio, j), i, 0, slot);
+    }
+  }
+}
+
+}  // namespace dem
