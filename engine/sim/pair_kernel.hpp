@@ -98,7 +98,8 @@ struct PairState {
   T ra, rb, inv_ma, inv_mb;
 };
 
-// What pass 2 scatters: the force on a, both torques, the new history, and the overlap for the stats.
+// What pass 2 scatters besides the new history (left in PairState::shear): the force on a, both
+// torques, and the overlap for the stats.
 template <class T>
 struct PairResult {
   Vec3T<T> force, torque_a, torque_b;

@@ -15,7 +15,7 @@
 #include "core/lanes.hpp"
 #include "particles/particle_store.hpp"
 #include "sim/contact_stats.hpp"
-#include "sim/pair_kernel.hpp"
+#include "sim/pair_kernel.hpp"  // lanes::count, lanes::set, lanes::get
 
 namespace dem {
 
