@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <string>
 
 #include "spec/cell_spec.hpp"
 
@@ -38,11 +38,20 @@ std::string hex16(std::uint64_t h) {
   return buf;
 }
 
-std::string file_bytes(const std::string& path) {
+// FNV-1a of a file's bytes, read in 1 MiB pieces: the same hash as of its whole text, without holding
+// it (a start from the paper's cell reads a 74 MB state file, which as one string doubled the peak
+// memory of the run).
+std::uint64_t file_fnv1a(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+  std::string piece(1 << 20, '\0');
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  while (in) {
+    in.read(piece.data(), static_cast<std::streamsize>(piece.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (got == 0) break;
+    h = fnv1a(got == piece.size() ? piece : piece.substr(0, got), h);
+  }
+  return h;
 }
 
 // What a run's grains start from, as identity text: nothing for "settle" (so ids of settled runs do not
@@ -55,7 +64,7 @@ std::string initial_identity(const Values& v, const std::string& located_at) {
   if (init.source == InitialSource::pack) return text + "pack_height = " + format_real(init.pack_height) + "\n";
   if (!std::filesystem::is_regular_file(init.file))
     throw SpecError(located_at + ": initial.file: cannot read '" + init.file + "'");
-  text += "file_content = " + hex16(fnv1a(file_bytes(init.file))) + "\n";
+  text += "file_content = " + hex16(file_fnv1a(init.file)) + "\n";
   if (init.source == InitialSource::lammps) {
     for (const auto& [t, fam] : init.lammps_types) text += "type_" + std::to_string(t) + " = " + quoted(fam) + "\n";
     text += "split_radius = " + format_real(v.cell.split_radius) + "\n";

@@ -66,6 +66,13 @@ TEST(CellSpecInitial, AFileStartIsIdentifiedByItsContentNotItsName) {
   EXPECT_EQ(id(a), id(b));
   EXPECT_NE(id(a), id(c));
   EXPECT_NE(id(a), parse("").run_id);
+  // Files are hashed in 1 MiB pieces: a byte past the first piece, or in the last short one, still counts.
+  const std::string big(3u << 20, 'x');
+  std::string late = big, last = big + "tail", last_other = big + "tall";
+  late[(1u << 20) + 17] = 'y';
+  EXPECT_NE(id(write("big.h5", big)), id(write("late.h5", late)));
+  EXPECT_NE(id(write("last.h5", last)), id(write("last_other.h5", last_other)));
+  EXPECT_EQ(id(write("big_again.h5", big)), id(write("big.h5", big)));
   const std::string m = error_of("[initial]\nsource = \"state\"\nfile = \"/no/such/file.h5\"\n");
   EXPECT_TRUE(starts_with(m, "cell.toml:3:8: initial.file: cannot read")) << m;
   EXPECT_TRUE(starts_with(error_of("[initial]\nsource = \"state\"\n"), "cell.toml:2:10: initial.source = \"state\" needs initial.file"));
