@@ -68,7 +68,14 @@ int accuracy_plan_command(const PlanArgs& a) {
   auto run_dir = [&](const std::string& id) { return (R / "runs" / id).string(); };
   auto pack_path = [&](const std::string& id) { return (R / "packs" / (id + ".h5")).string(); };
 
+  for (const std::string& name : a.knobs)
+    if (std::none_of(acc.knobs.begin(), acc.knobs.end(), [&](const auto& k) { return k.name == name; })) {
+      std::string names;
+      for (const auto& k : acc.knobs) names += std::string(names.empty() ? "" : ", ") + k.name;
+      throw InputError("--knob " + name + ": " + a.study + " has no such knob (" + names + ")");
+    }
   for (const auto& knob : acc.knobs) {
+    if (!a.knobs.empty() && std::find(a.knobs.begin(), a.knobs.end(), knob.name) == a.knobs.end()) continue;
     nlohmann::json kj = {{"name", knob.name}, {"title", knob.title}, {"rows", nlohmann::json::array()},
                          {"extrapolate_to", knob.extrapolate_to > 0 ? nlohmann::json(knob.extrapolate_to) : nlohmann::json()},
                          {"claim", knob.claim}, {"claim_tolerance", knob.claim_tolerance}};

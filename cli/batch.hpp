@@ -23,6 +23,7 @@ struct PlanArgs {
   std::string shear3d;                      // the binary the makefile calls (default: this one)
   std::vector<std::string> reuse;           // other results trees: finished runs and packs of the same id are hard-linked
   std::string study;                        // a study spec other than the figures' (experiments/accuracy/<preset>.toml)
+  std::vector<std::string> knobs;           // with study: only these knobs' rows (empty: all)
 };
 
 struct SummaryArgs {

@@ -111,8 +111,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--preset", plan.preset, "preset file, or name under EXPERIMENTS/presets/");
   plan_cmd->add_option("--set", plan.overrides, "override a spec key for every run: section.key=value (repeatable)");
   plan_cmd->add_option("--results", plan.results, "output tree (default results/<preset>, results/accuracy[-<study>])");
-  plan_cmd->add_option("--study", plan.study, "an accuracy study spec (experiments/accuracy/<preset>.toml) instead of the figures")
+  auto* study_option = plan_cmd->add_option("--study", plan.study, "an accuracy study spec (experiments/accuracy/<preset>.toml) instead of the figures")
       ->check(CLI::ExistingFile);
+  plan_cmd->add_option("--knob", plan.knobs, "with --study: only this knob's rows, its reference included (repeatable)")
+      ->needs(study_option);
   plan_cmd->add_option("--reuse", plan.reuse, "another results tree: its finished runs and packs of the same id are linked, not re-run (repeatable)");
 
   std::string target_plan, target_goal;
