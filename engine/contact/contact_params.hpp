@@ -15,8 +15,10 @@ struct ContactParams {
   double mu = 0.5;                   // grain-grain friction coefficient
   double mu_wall = 0.5;              // grain-wall friction coefficient
   std::string tangential = "spring"; // "spring" (Silbert et al.: elastic history) or "viscous" (no history)
+  std::string precision = "double";  // grain-grain laws in "double" or "single" (float) lanes
 
   bool viscous() const { return tangential == "viscous"; }
+  bool single_precision() const { return precision == "single"; }
   bool friction() const { return (mu > 0.0 || mu_wall > 0.0) && (viscous() ? gamma_t > 0.0 : k_t > 0.0); }
 };
 

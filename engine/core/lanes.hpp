@@ -48,7 +48,8 @@ inline T select(bool take_a, const T& a, const T& b) { return take_a ? a : b; }
 template <class T>
 [[gnu::always_inline]] inline T constant(double v) {
   if constexpr (std::is_same_v<T, double>) return v;
-  else return broadcast(v);
+  else if constexpr (std::is_same_v<T, Lanes>) return broadcast(v);
+  else return T(v);  // a lane class that broadcasts a number (core/single_lanes.hpp)
 }
 
 }  // namespace dem

@@ -41,6 +41,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("contact", "mu", c.contact.mu);
   f("contact", "mu_wall", c.contact.mu_wall);
   f("contact", "tangential", c.contact.tangential);
+  f("contact", "precision", c.contact.precision);
   f("", "omega", c.omega);
   f("", "gravity", c.gravity);
   f("", "dt", c.dt);
@@ -70,7 +71,7 @@ void visit_config(const CellConfig& c, F&& f) {
   f("", "seed", c.seed);
 }
 // A new CellConfig field changes its size: add it to visit_config, then update this number.
-static_assert(sizeof(CellConfig) == 448, "CellConfig changed: record the new field in visit_config");
+static_assert(sizeof(CellConfig) == 480, "CellConfig changed: record the new field in visit_config");
 
 std::string config_json(const CellConfig& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();

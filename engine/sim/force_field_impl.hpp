@@ -1,6 +1,7 @@
 // The step's force loop for one ContactLaw composition: gravity, grain pairs from the Verlet list (in
-// batches, sim/pair_kernel.hpp), then each wall (in batches, sim/wall_kernel.hpp). Everything a
-// composition leaves out is removed at compile time.
+// batches, sim/pair_kernel.hpp: double lanes, or float lanes with contact.precision = "single"), then
+// each wall (in double batches, sim/wall_kernel.hpp). Everything a composition leaves out is removed at
+// compile time.
 #pragma once
 
 #include <string>
@@ -16,8 +17,9 @@ namespace dem {
 template <class Law>
 class ForceFieldImpl final : public ForceField {
  public:
-  ForceFieldImpl(Law pair_law, Law wall_law, walls::WallSet walls, Vec3 gravity)
-      : pair_law_(pair_law), wall_law_(wall_law), walls_(walls), gravity_(gravity) {}
+  // single: grain-grain contacts in SingleLanes (core/single_lanes.hpp) when no energy is tallied.
+  ForceFieldImpl(Law pair_law, Law wall_law, walls::WallSet walls, Vec3 gravity, bool single = false)
+      : pair_law_(pair_law), wall_law_(wall_law), walls_(walls), gravity_(gravity), single_(single) {}
 
   bool has_history() const override { return Law::has_history; }
 
@@ -28,6 +30,7 @@ class ForceFieldImpl final : public ForceField {
     if constexpr (Law::damping_type::active) s += ", viscous normal damping";
     if constexpr (Law::has_history) s += std::string(", tangential history (") + Law::tangential_type::name + ")";
     else if constexpr (Law::tangential_type::active) s += std::string(", tangential friction without history (") + Law::tangential_type::name + ")";
+    if (single_) s += ", grain-grain contacts in single precision";
     if (walls_.cylinder) s += ", cylinder wall";
     if (walls_.floor) s += ", floor";
     return s;
@@ -43,6 +46,7 @@ class ForceFieldImpl final : public ForceField {
       p.t[i] = Vec3{};
     }
     if (energy) pair_forces<double>(pair_law_, p, nl, dt, stats, scratch_, energy);
+    else if (single_) pair_forces<SingleLanes>(pair_law_, p, nl, dt, stats, scratch_);
     else pair_forces<Lanes>(pair_law_, p, nl, dt, stats, scratch_);
     if (!walls_.empty() && (nl.generation() != candidates_of_ || candidates_size_ != n)) find_wall_candidates(p, nl);
     if (walls_.cylinder) wall_forces(p, *walls_.cylinder, walls::WallSet::cylinder_slot, dt, stats, energy);
@@ -55,7 +59,10 @@ class ForceFieldImpl final : public ForceField {
                    contact::ContactEnergy* energy) const {
     const auto& candidates = wall_candidates_[static_cast<std::size_t>(slot)];
     if (energy) dem::wall_forces<double>(wall_law_, p, wall, slot, candidates, dt, stats, wall_touching_, energy);
-    else dem::wall_forces<Lanes>(wall_law_, p, wall, slot, candidates, dt, stats, wall_touching_);
+    // scratch_.uniform is this list generation's: pair_forces<Lanes> found it just before.
+    else dem::wall_forces<Lanes>(wall_law_, p, wall, slot, candidates, dt, stats, wall_touching_,
+                                 static_cast<contact::NoEnergyTally*>(nullptr),
+                                 scratch_.uniform ? &*scratch_.uniform : nullptr);
   }
 
   // The mobile grains that may touch each wall before the list is next rebuilt. Until then no grain
@@ -87,6 +94,7 @@ class ForceFieldImpl final : public ForceField {
   mutable std::size_t candidates_size_ = 0;
   walls::WallSet walls_;
   Vec3 gravity_;
+  bool single_;
 };
 
 }  // namespace dem

@@ -22,7 +22,7 @@ std::unique_ptr<ForceField> make(const ContactParams& c, const walls::WallSet& w
   if constexpr (Tangential::active) pair.tangential = Tangential{c.k_t, c.gamma_t, c.mu};
   Law wall = pair;
   if constexpr (Tangential::active) wall.tangential.mu = c.mu_wall;
-  return std::make_unique<ForceFieldImpl<Law>>(pair, wall, w, g);
+  return std::make_unique<ForceFieldImpl<Law>>(pair, wall, w, g, c.single_precision());
 }
 
 struct Row {
@@ -59,6 +59,8 @@ std::unique_ptr<ForceField> make_force_field(const ContactParams& c, const walls
                            : c.viscous()          ? ViscousFriction::name
                            : c.gamma_t > 0.0      ? CoulombSpring<true>::name
                                                   : CoulombSpring<false>::name;
+  if (c.precision != "double" && c.precision != "single")
+    throw InputError("unknown contact precision '" + c.precision + "' (expected 'double' or 'single')");
   for (const auto* rows : {&kHertzRows, &kHookeRows})
     for (const Row& row : *rows)
       if (c.normal_law == row.normal && row.damped == damped && std::string(tangential) == row.tangential)

@@ -9,32 +9,84 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
 #include "contact/contact_law.hpp"
 #include "core/lanes.hpp"
+#include "core/single_lanes.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "particles/particle_store.hpp"
 #include "sim/contact_stats.hpp"
 
 namespace dem {
 
+// Grains of one radius whose mobile ones all have one mass (frozen ones: inverse mass 0), as in every
+// monodisperse scene. The lanes then need not gather radii, and the values the law would compute from
+// them per contact are these, computed once with the same IEEE operations (so the same bits):
+//   reach = R + R, overlap / reach = overlap when reach = 1 (division by one is exact),
+//   lever arms a_a = a_b = r / 2 ((R^2 - R^2) / r = +0 exactly, and r - r/2 = r/2 exactly),
+//   m_eff = 1 / (1/m + 1/m) between mobile grains, 1 / (1/m + 0) against a frozen one.
+struct UniformGrains {
+  double radius, inv_mass, mass;
+  double diameter;      // radius + radius (= 2 radius exactly)
+  bool unit_diameter;   // diameter == 1
+  double m_eff_mobile;  // 1 / (inv_mass + inv_mass)
+  double m_eff_frozen;  // 1 / (inv_mass + 0)
+};
+
+// The grains' UniformGrains (ghosts included), or none if their radii or mobile masses differ.
+inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
+  std::optional<UniformGrains> u;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] == 0.0) {
+      if (u && p.radius[i] != u->radius) return std::nullopt;
+      continue;
+    }
+    if (!u) u = UniformGrains{p.radius[i], p.inv_mass[i], p.mass[i], 0.0, false, 0.0, 0.0};
+    else if (p.radius[i] != u->radius || p.inv_mass[i] != u->inv_mass || p.mass[i] != u->mass) return std::nullopt;
+  }
+  if (!u) return std::nullopt;
+  for (std::size_t i = 0; i < p.size(); ++i)  // frozen grains before the first mobile one
+    if (p.radius[i] != u->radius) return std::nullopt;
+  u->diameter = u->radius + u->radius;
+  u->unit_diameter = u->diameter == 1.0;
+  u->m_eff_mobile = 1.0 / (u->inv_mass + u->inv_mass);
+  u->m_eff_frozen = 1.0 / (u->inv_mass + 0.0);
+  return u;
+}
+
 // Scratch of a step, reused: the list index of each contact (its grains are nl.first()[k] and
-// nl.second()[k]), and which listed pairs touched at the last evaluation (for the list generation
-// `touched_of`).
+// nl.second()[k]), which listed pairs touched at the last evaluation (for the list generation
+// `touched_of`), and whether the grains are uniform (found at each list generation: radii and masses
+// change only where the list is rebuilt).
 struct ContactScratch {
   std::vector<std::uint32_t> pair;
   std::vector<std::uint8_t> touched;
   std::uint64_t touched_of = 0;
+  std::optional<UniformGrains> uniform;
+  std::uint64_t uniform_of = 0;
+  std::size_t uniform_size = 0;
 };
+
+// scratch.uniform for this list generation.
+inline const std::optional<UniformGrains>& find_uniform(const ParticleStore& p, const NeighborList& nl, ContactScratch& scratch) {
+  if (scratch.uniform_of != nl.generation() || scratch.uniform_size != p.size()) {
+    scratch.uniform = uniform_grains(p);
+    scratch.uniform_of = nl.generation();
+    scratch.uniform_size = p.size();
+  }
+  return scratch.uniform;
+}
 
 namespace lanes {
 template <class T>
-inline constexpr int count = std::is_same_v<T, double> ? 1 : kLanes;
+inline constexpr int count = std::is_same_v<T, double> ? 1 : std::is_same_v<T, SingleLanes> ? kSingleLanes : kLanes;
 template <class T>
 [[gnu::always_inline]] inline void set(T& v, int j, double value) {
   if constexpr (std::is_same_v<T, double>) v = value, (void)j;
+  else if constexpr (std::is_same_v<T, SingleLanes>) v.v[j] = static_cast<float>(value);
   else v[j] = value;
 }
 template <class T>
@@ -108,18 +160,24 @@ struct PairResult {
 
 // The kinematics of a contact and its law (s.shear is updated in place). The same IEEE operations for
 // T = double and in every lane of T = Lanes.
+// With `uniform` (lanes only), s.ra and s.rb are not read, and what they give is taken from it.
 template <class T, class Law, class Tally>
-[[gnu::always_inline]] inline PairResult<T> evaluate_pair(const Law& law, PairState<T>& s, double dt, Tally* tally) {
+[[gnu::always_inline]] inline PairResult<T> evaluate_pair(const Law& law, PairState<T>& s, double dt, Tally* tally,
+                                                          const UniformGrains* uniform = nullptr) {
   constexpr bool kTangential = Law::tangential_type::active;
   const Vec3T<T> dx = s.xa - s.xb;
   const T r = sqrt_of(norm2(dx));
-  const T reach = s.ra + s.rb;  // the mean diameter (d_a + d_b) / 2
+  const T reach = uniform ? constant<T>(uniform->diameter) : s.ra + s.rb;  // the mean diameter (d_a + d_b) / 2
   contact::PairKinematics<T> kin;
   const T inv_r = 1.0 / r;
   kin.n = dx * inv_r;
   kin.overlap = reach - r;
-  kin.overlap_ratio = kin.overlap / reach;
-  kin.m_eff = 1.0 / (s.inv_ma + s.inv_mb);  // = m_mobile against a frozen grain
+  kin.overlap_ratio = uniform && uniform->unit_diameter ? kin.overlap : kin.overlap / reach;
+  const T inv_sum = s.inv_ma + s.inv_mb;
+  if (uniform)  // no pair of two frozen grains is listed
+    kin.m_eff = select(inv_sum > uniform->inv_mass, constant<T>(uniform->m_eff_mobile), constant<T>(uniform->m_eff_frozen));
+  else
+    kin.m_eff = 1.0 / inv_sum;  // = m_mobile against a frozen grain
   const Vec3T<T> v_rel = s.va - s.vb;
   kin.v_n = dot(v_rel, kin.n);
   // Lever arms to the contact point, taken on the plane where the two spheres intersect:
@@ -127,8 +185,13 @@ template <class T, class Law, class Tally>
   // angular momentum is conserved exactly.
   T arm_a{}, arm_b{};
   if constexpr (kTangential) {
-    arm_a = 0.5 * (r + (s.ra * s.ra - s.rb * s.rb) * inv_r);
-    arm_b = r - arm_a;
+    if (uniform) {
+      arm_a = 0.5 * r;
+      arm_b = arm_a;
+    } else {
+      arm_a = 0.5 * (r + (s.ra * s.ra - s.rb * s.rb) * inv_r);
+      arm_b = r - arm_a;
+    }
     const Vec3T<T> spin = arm_a * s.wa + arm_b * s.wb;
     kin.v_t = v_rel - kin.v_n * kin.n - cross(spin, kin.n);
   }
@@ -140,7 +203,7 @@ template <class T, class Law, class Tally>
   if constexpr (kTangential) {
     const Vec3T<T> nxf = cross(kin.n, cf.tangential);
     out.torque_a = arm_a * nxf;
-    out.torque_b = arm_b * nxf;
+    out.torque_b = uniform ? out.torque_a : arm_b * nxf;
   }
   return out;
 }
@@ -153,9 +216,10 @@ template <class T, class Law, class Tally>
 // their own gathered state, so the processor overlaps one batch's chain of divisions and square roots
 // with the next ones' instead of waiting for each before its scatter; a chunk's state (kChunk W
 // contacts) stays in L1. Forces are still summed contact by contact in list order.
-template <class T, class Law, class Tally = contact::NoEnergyTally>
-void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
-                    std::size_t n_contacts, double dt, ContactStats& stats, Tally* tally = nullptr) {
+
+template <class T, bool Uniform, class Law, class Tally>
+void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
+                       std::size_t n_contacts, double dt, ContactStats& stats, Tally* tally, const UniformGrains* uniform) {
   static_assert(!Tally::active || std::is_same_v<T, double>, "energy tallies are one contact at a time");
   constexpr int W = lanes::count<T>;
   constexpr int kChunk = std::is_same_v<T, double> ? 1 : 8;
@@ -188,12 +252,19 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
         ka[b][j] = k;
         ia[b][j] = i;
         ib[b][j] = m;
-        lanes::set(s.xa, j, x[i]);
-        lanes::set(s.xb, j, x[m]);
+        if constexpr (std::is_same_v<T, SingleLanes>) {  // positions relative to a, in double
+          lanes::set(s.xa, j, Vec3{});
+          lanes::set(s.xb, j, x[m] - x[i]);
+        } else {
+          lanes::set(s.xa, j, x[i]);
+          lanes::set(s.xb, j, x[m]);
+        }
         lanes::set(s.va, j, v[i]);
         lanes::set(s.vb, j, v[m]);
-        lanes::set(s.ra, j, radius[i]);
-        lanes::set(s.rb, j, radius[m]);
+        if constexpr (!Uniform) {
+          lanes::set(s.ra, j, radius[i]);
+          lanes::set(s.rb, j, radius[m]);
+        }
         lanes::set(s.inv_ma, j, inv_mass[i]);
         lanes::set(s.inv_mb, j, inv_mass[m]);
         if constexpr (kTangential) {
@@ -203,7 +274,7 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
         if constexpr (Law::has_history) lanes::set(s.shear, j, history[k]);
       }
     }
-    for (int b = 0; b < batches; ++b) result[b] = evaluate_pair<T>(law, state[b], dt, tally);
+    for (int b = 0; b < batches; ++b) result[b] = evaluate_pair<T>(law, state[b], dt, tally, Uniform ? uniform : nullptr);
     for (int b = 0; b < batches; ++b) {
       const std::size_t c0 = chunk0 + static_cast<std::size_t>(b) * W;
       const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
@@ -231,12 +302,32 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
   stats.merge(local);
 }
 
+//
+// With `uniform` (lanes only: the one-contact reference always gathers everything) the radii are not
+// gathered; see UniformGrains.
+template <class T, class Law, class Tally = contact::NoEnergyTally>
+void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
+                    std::size_t n_contacts, double dt, ContactStats& stats, Tally* tally = nullptr,
+                    const UniformGrains* uniform = nullptr) {
+  if (uniform) {
+    const UniformGrains u = *uniform;  // a local: the kernel then knows it is there
+    contact_forces_of<T, true>(law, p, nl, contacts, n_contacts, dt, stats, tally, &u);
+  } else {
+    contact_forces_of<T, false>(law, p, nl, contacts, n_contacts, dt, stats, tally, nullptr);
+  }
+}
+
 // Both passes: T = Lanes in the step loop, T = double as the one-contact reference (and with a tally).
 template <class T, class Law, class Tally = contact::NoEnergyTally>
 void pair_forces(const Law& law, ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats,
                  ContactScratch& scratch, Tally* tally = nullptr) {
   const std::size_t n = find_contacts<Law::has_history>(p, nl, scratch);
-  contact_forces<T>(law, p, nl, scratch, n, dt, stats, tally);
+  const UniformGrains* uniform = nullptr;
+  if constexpr (!std::is_same_v<T, double>) {
+    const auto& u = find_uniform(p, nl, scratch);
+    if (u) uniform = &*u;
+  }
+  contact_forces<T>(law, p, nl, scratch, n, dt, stats, tally, uniform);
 }
 
 }  // namespace dem

@@ -40,15 +40,23 @@ struct WallResult {
 
 // A wall is a grain of infinite radius and mass: d = d_i and m_eff = m_i; the contact point lies on the
 // wall surface, at R_i - delta from the centre. s.shear is updated in place.
+// With `uniform` (lanes only), s.radius and s.mass are not read: they are the uniform grains' (and
+// overlap / d = overlap when d = 1, exactly).
 template <class T, class Law, class Tally>
-[[gnu::always_inline]] inline WallResult<T> evaluate_wall(const Law& law, WallState<T>& s, double dt, Tally* tally) {
+[[gnu::always_inline]] inline WallResult<T> evaluate_wall(const Law& law, WallState<T>& s, double dt, Tally* tally,
+                                                          const UniformGrains* uniform = nullptr) {
   contact::PairKinematics<T> kin;
   kin.n = s.n;
   kin.overlap = s.overlap;
-  kin.overlap_ratio = s.overlap / (2.0 * s.radius);
-  kin.m_eff = s.mass;
+  if (uniform) {
+    kin.overlap_ratio = uniform->unit_diameter ? s.overlap : s.overlap / constant<T>(2.0 * uniform->radius);
+    kin.m_eff = constant<T>(uniform->mass);
+  } else {
+    kin.overlap_ratio = s.overlap / (2.0 * s.radius);
+    kin.m_eff = s.mass;
+  }
   kin.v_n = dot(s.v, kin.n);
-  const T arm = s.radius - s.overlap;
+  const T arm = (uniform ? constant<T>(uniform->radius) : s.radius) - s.overlap;
   if constexpr (Law::tangential_type::active) kin.v_t = s.v - kin.v_n * kin.n - arm * cross(s.w, kin.n);
   const contact::ContactForce<T> cf = law.evaluate(kin, s.shear, dt, tally);
   WallResult<T> out;
@@ -61,9 +69,9 @@ template <class T, class Law, class Tally>
 // One wall's contacts among `candidates` (mobile grains that may touch it); a candidate that does not
 // touch loses its wall history. `touching` is scratch. slot: the wall's history column and its
 // number in the stats.
-template <class T, class Law, class Wall, class Tally = contact::NoEnergyTally>
-void wall_forces(const Law& law, ParticleStore& p, const Wall& wall, int slot, const std::vector<std::uint32_t>& candidates,
-                 double dt, ContactStats& stats, std::vector<WallTouch>& touching, Tally* tally = nullptr) {
+template <class T, bool Uniform, class Law, class Wall, class Tally>
+void wall_forces_of(const Law& law, ParticleStore& p, const Wall& wall, int slot, const std::vector<std::uint32_t>& candidates,
+                    double dt, ContactStats& stats, std::vector<WallTouch>& touching, Tally* tally, const UniformGrains* uniform) {
   static_assert(!Tally::active || std::is_same_v<T, double>, "energy tallies are one contact at a time");
   constexpr int W = lanes::count<T>;
   Vec3* history = Law::has_history ? p.wall_shear[static_cast<std::size_t>(slot)].data() : nullptr;
@@ -82,13 +90,15 @@ void wall_forces(const Law& law, ParticleStore& p, const Wall& wall, int slot, c
       grain[j] = c.i;
       lanes::set(s.n, j, c.n);
       lanes::set(s.overlap, j, c.overlap);
-      lanes::set(s.radius, j, p.radius[c.i]);
-      lanes::set(s.mass, j, p.mass[c.i]);
+      if constexpr (!Uniform) {
+        lanes::set(s.radius, j, p.radius[c.i]);
+        lanes::set(s.mass, j, p.mass[c.i]);
+      }
       lanes::set(s.v, j, p.v[c.i]);
       if constexpr (Law::tangential_type::active) lanes::set(s.w, j, p.w[c.i]);
       if constexpr (Law::has_history) lanes::set(s.shear, j, history[c.i]);
     }
-    const WallResult<T> out = evaluate_wall<T>(law, s, dt, tally);
+    const WallResult<T> out = evaluate_wall<T>(law, s, dt, tally, Uniform ? uniform : nullptr);
     for (int j = 0; j < live; ++j) {
       const std::uint32_t i = grain[j];
       p.f[i] += lanes::get(out.force, j);
@@ -96,6 +106,19 @@ void wall_forces(const Law& law, ParticleStore& p, const Wall& wall, int slot, c
       if constexpr (Law::has_history) history[i] = lanes::get(s.shear, j);
       stats.note(lanes::get(out.overlap_ratio, j), i, 0, slot);
     }
+  }
+}
+
+// With `uniform` (lanes only) radii and masses are not gathered.
+template <class T, class Law, class Wall, class Tally = contact::NoEnergyTally>
+void wall_forces(const Law& law, ParticleStore& p, const Wall& wall, int slot, const std::vector<std::uint32_t>& candidates,
+                 double dt, ContactStats& stats, std::vector<WallTouch>& touching, Tally* tally = nullptr,
+                 const UniformGrains* uniform = nullptr) {
+  if (uniform) {
+    const UniformGrains u = *uniform;  // a local: the kernel then knows it is there
+    wall_forces_of<T, true>(law, p, wall, slot, candidates, dt, stats, touching, tally, &u);
+  } else {
+    wall_forces_of<T, false>(law, p, wall, slot, candidates, dt, stats, touching, tally, nullptr);
   }
 }
 

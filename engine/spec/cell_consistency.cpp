@@ -65,6 +65,10 @@ void check_consistency(const Values& v, const Applied& applied, const std::strin
   if (c.contact.viscous() && c.contact.gamma_t == 0.0 && (c.contact.mu > 0.0 || c.contact.mu_wall > 0.0))
     bad({"contact.tangential", "contact.gamma_t"},
         "contact.tangential = \"viscous\" has no spring: its friction is gamma_t m_eff v_t, so it needs contact.gamma_t > 0");
+  if (c.contact.single_precision() && c.energy_budget)
+    bad({"contact.precision", "output.energy_budget"},
+        "output.energy_budget tallies each contact one at a time in double: it cannot keep the budget of "
+        "contact.precision = \"single\" (set one of them back)");
   if (!c.contact.viscous() && c.contact.k_t == 0.0 && (c.contact.mu > 0.0 || c.contact.mu_wall > 0.0))
     bad({"contact.k_t", "contact.mu", "contact.mu_wall"},
         "contact.k_t = 0 cannot carry friction: set contact.mu = contact.mu_wall = 0 for frictionless grains, or k_t > 0");

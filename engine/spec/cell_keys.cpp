@@ -83,6 +83,17 @@ const std::vector<KeyDef>& keys() {
       k.id_default = "\"spring\"";
       t.push_back(k);
     }
+    {
+      KeyDef k{"contact", "precision", Kind::text, "-",
+               "arithmetic of the grain-grain contact laws: \"double\", or \"single\" (mixed precision: each pair's "
+               "separation taken in double, the law in float lanes, twice as many contacts per instruction, forces "
+               "summed in double; walls stay double; not with output.energy_budget). The accuracy study's "
+               "`precision` row measures what it changes",
+               {}, {}, {}, [](Values& v) -> std::string& { return v.cell.contact.precision; }};
+      k.choices = {"double", "single"};
+      k.id_default = "\"double\"";
+      t.push_back(k);
+    }
     R("drive", "omega", "sqrt(g/d)", "angular velocity of the inner disk (paper: 0.014)",
       [](Values& v) -> double& { return v.cell.omega; }, -kInf, kInf, false);
     R("drive", "gravity", "g", "gravitational acceleration along -z",

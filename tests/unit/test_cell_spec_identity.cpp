@@ -38,6 +38,7 @@ gamma_n = 33.3
 gamma_t = 1.5
 mu = 0.31
 mu_wall = 0.77
+precision = "single"
 
 [drive]
 omega = -0.0137
@@ -101,7 +102,7 @@ TEST(CellSpecResolved, TextHoldsEveryKeyAndNoRelativeLengths) {
   const auto r = parse("[geometry]\nfill_height = \"0.4R_s\"\n");
   EXPECT_FALSE(contains(r.text, "R_s"));
   EXPECT_TRUE(contains(r.text, "fill_height = 4.0\n"));
-  EXPECT_EQ(keys_of(r.text).size(), 49u);  // every key of the table
+  EXPECT_EQ(keys_of(r.text).size(), 50u);  // every key of the table
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -138,6 +139,10 @@ TEST(CellSpecRunId, EveryResultKeyChangesTheId) {
   EXPECT_NE(viscous.run_id, spring.run_id);
   EXPECT_NE(viscous.pack_id, spring.pack_id);
   EXPECT_EQ(parse("", {"contact.tangential=spring"}).run_id, base);
+  // contact.precision likewise: "double" is the old arithmetic, "single" changes both ids.
+  EXPECT_EQ(parse("", {"contact.precision=double"}).run_id, base);
+  EXPECT_NE(parse("", {"contact.precision=single"}).run_id, base);
+  EXPECT_NE(parse("", {"contact.precision=single"}).pack_id, parse("").pack_id);
 }
 
 }  // namespace

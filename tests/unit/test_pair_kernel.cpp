@@ -1,13 +1,19 @@
 // The batched contact kernel (sim/pair_kernel.hpp) against the same law evaluated one contact at a
 // time. The lanes compute with the same IEEE operations and forces are summed in list order, so the
-// claim is bitwise equality, not a tolerance: any difference means a lane took another path.
+// claim is bitwise equality, not a tolerance: any difference means a lane took another path. Each
+// comparison runs on the monodisperse pack (the lanes' uniform-grain path, UniformGrains) and on the
+// same pack with radii and masses varied by up to 2% (the lanes' general path).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "contact/contact_law.hpp"
+#include "core/error.hpp"
+#include "core/single_lanes.hpp"
 #include "scene/cell_run.hpp"
 #include "sim/pair_kernel.hpp"
 
@@ -36,10 +42,50 @@ const Simulation& driven_pack() {
   return sim;
 }
 
+// The pack's grains with radii 0.5 (1 + 0.02 u), u in [-1, 1] per grain, the masses of the mobile ones
+// following as R^3: within the list's skin, so the list still holds every pair that can touch.
+ParticleStore varied_sizes(ParticleStore p) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double f = 1.0 + 0.02 * u(rng);
+    p.radius[i] *= f;
+    if (p.inv_mass[i] > 0.0) {
+      p.mass[i] *= f * f * f;
+      p.inv_mass[i] = 1.0 / p.mass[i];
+      p.inv_inertia[i] /= f * f * f * f * f;
+    }
+  }
+  return p;
+}
+
+TEST(PairKernel, UniformGrainsAreFoundAndRefused) {
+  const ParticleStore p = driven_pack().particles();
+  const auto u = uniform_grains(p);
+  ASSERT_TRUE(u.has_value()) << "the cell's grains are monodisperse";
+  EXPECT_EQ(u->radius, 0.5);
+  EXPECT_TRUE(u->unit_diameter);
+  EXPECT_EQ(u->m_eff_mobile, 1.0 / (2.0 * u->inv_mass));
+  EXPECT_EQ(u->m_eff_frozen, 1.0 / u->inv_mass);
+  EXPECT_FALSE(uniform_grains(varied_sizes(p)).has_value());
+  ParticleStore one_radius = p;  // a frozen grain of another size
+  one_radius.radius[0] = 0.6;
+  EXPECT_FALSE(uniform_grains(one_radius).has_value());
+  ParticleStore one_mass = p;  // a mobile grain of another mass
+  one_mass.mass.back() *= 1.5;
+  one_mass.inv_mass.back() = 1.0 / one_mass.mass.back();
+  EXPECT_FALSE(uniform_grains(one_mass).has_value());
+  ParticleStore larger = p;  // all larger: uniform, but the diameter is not 1
+  for (auto& r : larger.radius) r = 0.7;
+  ASSERT_TRUE(uniform_grains(larger).has_value());
+  EXPECT_FALSE(uniform_grains(larger)->unit_diameter);
+  EXPECT_FALSE(uniform_grains(ParticleStore{}).has_value());
+}
+
 template <class Law>
-void expect_lanes_match_one_by_one(const Law& law) {
+void expect_lanes_match_one_by_one(const Law& law, bool varied) {
   const Simulation& sim = driven_pack();
-  ParticleStore p1 = sim.particles(), p2 = sim.particles();
+  ParticleStore p1 = varied ? varied_sizes(sim.particles()) : sim.particles(), p2 = p1;
   NeighborList nl1(sim.params().skin, Law::has_history), nl2(sim.params().skin, Law::has_history);
   auto state = sim.neighbors().state();
   if (!Law::has_history) state.shear.clear();
@@ -55,6 +101,7 @@ void expect_lanes_match_one_by_one(const Law& law) {
     c2.reset();
     pair_forces<double>(law, p1, nl1, 1e-4, c1, s1);
     pair_forces<Lanes>(law, p2, nl2, 1e-4, c2, s2);
+    ASSERT_EQ(s2.uniform.has_value(), !varied);
     ASSERT_GT(c1.contacts, 500);
     ASSERT_EQ(c1.contacts, c2.contacts);
     EXPECT_TRUE(same_bits(c1.max_overlap_ratio, c2.max_overlap_ratio));
@@ -72,18 +119,21 @@ void expect_lanes_match_one_by_one(const Law& law) {
 const ContactParams kParams;
 
 TEST(PairKernel, LanesEqualOneByOneForThePapersLaw) {
-  expect_lanes_match_one_by_one(ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>{
-      {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}});
+  for (const bool varied : {false, true})
+    expect_lanes_match_one_by_one(ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>{
+        {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}}, varied);
 }
 
 TEST(PairKernel, LanesEqualOneByOneForEveryOtherComposition) {
-  expect_lanes_match_one_by_one(ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<true>>{
-      {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 20.0, kParams.mu}});
-  expect_lanes_match_one_by_one(ContactLaw<HookeNormal, ViscousNormalDamping, CoulombSpring<false>>{
-      {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}});
-  expect_lanes_match_one_by_one(ContactLaw<HertzNormal, NoNormalDamping, NoTangential>{{kParams.k_n}, {}, {}});
-  expect_lanes_match_one_by_one(ContactLaw<HookeNormal, ViscousNormalDamping, NoTangential>{
-      {kParams.k_n}, {kParams.gamma_n}, {}});
+  for (const bool varied : {false, true}) {
+    expect_lanes_match_one_by_one(ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<true>>{
+        {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 20.0, kParams.mu}}, varied);
+    expect_lanes_match_one_by_one(ContactLaw<HookeNormal, ViscousNormalDamping, CoulombSpring<false>>{
+        {kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}}, varied);
+    expect_lanes_match_one_by_one(ContactLaw<HertzNormal, NoNormalDamping, NoTangential>{{kParams.k_n}, {}, {}}, varied);
+    expect_lanes_match_one_by_one(ContactLaw<HookeNormal, ViscousNormalDamping, NoTangential>{
+        {kParams.k_n}, {kParams.gamma_n}, {}}, varied);
+  }
 }
 
 // The tangential law alone: lanes holding a zero history, a sticking and a slipping contact, and a
@@ -133,15 +183,16 @@ TEST(PairKernel, TangentialLawLanesEqualSingleContacts) {
 // The whole force field, walls included: without an energy tally it evaluates grain-grain and
 // grain-wall contacts in lanes, with one it evaluates them one at a time. Several steps of the driven
 // pack for each friction setting (some 60 of its grains touch the cylinder wall at each step),
-// compared bit for bit: forces, torques, wall histories and the stats.
+// compared bit for bit: forces, torques, wall histories and the stats; monodisperse and varied.
 TEST(PairKernel, WallContactsInLanesEqualOneByOne) {
   const Simulation& sim = driven_pack();
+  for (const bool varied : {false, true})
   for (const double gamma_t : {0.0, 20.0}) {
     ContactParams c = kParams;
     c.gamma_t = gamma_t;
     c.mu_wall = 0.3;  // another coefficient than the grains'
     const auto field = make_force_field(c, sim.params().walls, sim.params().gravity);
-    ParticleStore p1 = sim.particles(), p2 = sim.particles();
+    ParticleStore p1 = varied ? varied_sizes(sim.particles()) : sim.particles(), p2 = p1;
     NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
     nl1.restore(sim.neighbors().state());
     nl2.restore(sim.neighbors().state());
@@ -168,6 +219,77 @@ TEST(PairKernel, WallContactsInLanesEqualOneByOne) {
     }
     EXPECT_GT(wall_contacts, 5 * 40) << "the pack must press on its wall";
   }
+}
+
+// contact.precision = "single": the same contacts with the law in float lanes (core/single_lanes.hpp),
+// one step from the same histories, against the double lanes. Each pair's separation is taken in
+// double and rounded to float, so the overlap delta = d - r carries an error of a few float ulps of d
+// (|delta_error| <= 4 * 2^-24 d, from r's rounding in the dot product, the square root and d - r); a
+// Hertz force k_n delta^1.5 moves by 1.5 k_n sqrt(delta) delta_error, at most
+// 1.5 * 2e5 * sqrt(0.01) * 2.4e-7 = 7.2e-3 m g per contact at the guard's 1% overlap; the float rounding
+// of the rest is 2^-24 relative. Bound per grain: its contacts times that, plus 1e-6 of its force.
+TEST(PairKernel, SinglePrecisionLanesStayWithinFloatRounding) {
+  using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
+  const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
+  const Simulation& sim = driven_pack();
+  ParticleStore p1 = sim.particles(), p2 = p1;
+  NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
+  nl1.restore(sim.neighbors().state());
+  nl2.restore(sim.neighbors().state());
+  for (auto* p : {&p1, &p2})
+    for (std::size_t i = 0; i < p->size(); ++i) p->f[i] = p->t[i] = Vec3{};
+  ContactScratch s1, s2;
+  ContactStats c1, c2;
+  pair_forces<Lanes>(law, p1, nl1, 1e-4, c1, s1);
+  pair_forces<SingleLanes>(law, p2, nl2, 1e-4, c2, s2);
+  ASSERT_EQ(c1.contacts, c2.contacts);
+  ASSERT_GT(c1.contacts, 500);
+  std::vector<int> contacts(p1.size(), 0);
+  for (std::size_t k = 0; k < nl1.size(); ++k)
+    if (norm2(nl1.shear()[k]) > 0.0) ++contacts[nl1.first()[k]], ++contacts[nl1.second()[k]];
+  double worst = 0.0, largest_difference = 0.0;
+  for (std::size_t i = 0; i < p1.size(); ++i) {
+    const double difference = norm(p1.f[i] - p2.f[i]);
+    const double bound = std::max(contacts[i], 1) * 7.2e-3 + 1e-6 * norm(p1.f[i]);
+    worst = std::max(worst, difference / bound);
+    largest_difference = std::max(largest_difference, difference);
+    ASSERT_LE(difference, bound) << "grain " << i << ": " << contacts[i] << " contacts, force " << norm(p1.f[i]);
+  }
+  std::printf("[single] largest force difference %.3g m g, %.3g of its bound\n", largest_difference, worst);
+  EXPECT_GT(largest_difference, 0.0) << "single precision must round somewhere";
+  EXPECT_NEAR(c1.max_overlap_ratio, c2.max_overlap_ratio, 1e-6);
+  // The spring's history: a sticking one moves by float rounding (1e-6 of its length covers the dozen
+  // operations on it); a slipping one is set by the cap: |xi| = mu |F_n| / (k_t sqrt(delta)) =
+  // mu (k_n / k_t) delta (less the damping part), so it moves by mu (k_n / k_t) |delta_error|.
+  const double slip_bound = kParams.mu * kParams.k_n / kParams.k_t * 2.4e-7;
+  for (std::size_t k = 0; k < nl1.size(); ++k)
+    ASSERT_LE(norm(nl1.shear()[k] - nl2.shear()[k]), 1e-6 * norm(nl1.shear()[k]) + slip_bound) << "pair " << k;
+}
+
+// The key reaches the step loop: a force field made with contact.precision = "single" says so and
+// evaluates the grain pairs in float lanes (the forces differ from the double field's, within the bound
+// above); an unknown precision is refused.
+TEST(PairKernel, PrecisionKeyReachesTheForceField) {
+  const Simulation& sim = driven_pack();
+  ContactParams single = kParams;
+  single.precision = "single";
+  const auto field_double = make_force_field(kParams, sim.params().walls, sim.params().gravity);
+  const auto field_single = make_force_field(single, sim.params().walls, sim.params().gravity);
+  EXPECT_EQ(field_double->describe().find("single precision"), std::string::npos);
+  EXPECT_NE(field_single->describe().find("grain-grain contacts in single precision"), std::string::npos);
+  ParticleStore p1 = sim.particles(), p2 = p1;
+  NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
+  nl1.restore(sim.neighbors().state());
+  nl2.restore(sim.neighbors().state());
+  ContactStats c1, c2;
+  field_double->compute(p1, nl1, 1e-4, c1, nullptr);
+  field_single->compute(p2, nl2, 1e-4, c2, nullptr);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < p1.size(); ++i) largest = std::max(largest, norm(p1.f[i] - p2.f[i]));
+  EXPECT_GT(largest, 0.0);
+  EXPECT_LT(largest, 12 * 7.2e-3);  // at most 12 contacts a grain, each within the bound above
+  single.precision = "half";
+  EXPECT_THROW(make_force_field(single, sim.params().walls, sim.params().gravity), InputError);
 }
 
 // A batch that is not full: one to five contacts, so the spare lanes of the last batch repeat a
