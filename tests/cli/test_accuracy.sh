@@ -4,7 +4,7 @@
 # value of every knob, costs and observables with errors), that a time step far beyond the stability edge
 # is reported as unstable with the guard's diagnosis and no numbers, that no NaN passes for a number,
 # that a run shared by rows is made once and a finished run in another tree is linked, not re-run, and
-# that a bad row names its place in the spec (file:line:col, exit 2).
+# that a bad row names its place in the spec (file:line:col, exit 2), and that --knob plans one knob alone.
 # Usage: test_accuracy.sh path/to/shear3d path/to/experiments
 set -u
 bin=$1 src=$2
@@ -49,6 +49,14 @@ TOML
 R="$tmp/R"
 expect plan 0 "$bin" plan "$exp" --study "$tmp/acc.toml" --results "$R"
 contains plan_rows "$tmp/out" "7 rows, 20 distinct runs"   # the base row (size 4, dt 5e-4, effects all) made once
+# --knob: only that knob's rows (make accuracy KNOBS=...); an unknown knob, or --knob without --study, is refused.
+expect plan_one_knob 0 "$bin" plan "$exp" --study "$tmp/acc.toml" --results "$tmp/Rk" --knob effects
+contains plan_one_knob_rows "$tmp/out" "2 rows, 8 distinct runs"
+python3 -c 'import json,sys; k=[x["name"] for x in json.load(open(sys.argv[1]))["knobs"]]; sys.exit(k != ["effects"])' "$tmp/Rk/plan.json" \
+  && ok || bad "plan --knob effects: plan.json holds other knobs"
+expect unknown_knob 2 "$bin" plan "$exp" --study "$tmp/acc.toml" --results "$tmp/Rk2" --knob nope
+contains unknown_knob_named "$tmp/err" "--knob nope: $tmp/acc.toml has no such knob (size, dt, effects)"
+expect knob_without_study 2 "$bin" plan "$exp" --knob effects
 make -s -k -j2 -f "$R/plan.mk" packs >"$tmp/packs.log" 2>&1
 make -s -k -j2 -f "$R/plan.mk" ensembles >"$tmp/ens.log" 2>&1
 expect accuracy 0 "$bin" accuracy "$R/plan.json"

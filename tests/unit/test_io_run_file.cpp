@@ -99,8 +99,9 @@ TEST_F(IoTest, RunFileRoundTripsBitForBit) {
   EXPECT_EQ(j.size(), 34u);  // top-level fields incl. the two nested objects
   EXPECT_EQ(j.at("observables_interval").get<double>(), 0.5);
   EXPECT_EQ(j.at("energy_budget").get<bool>(), false);
-  EXPECT_EQ(j.at("contact").size(), 8u);
+  EXPECT_EQ(j.at("contact").size(), 9u);
   EXPECT_EQ(j.at("contact").at("tangential").get<std::string>(), "spring");
+  EXPECT_EQ(j.at("contact").at("precision").get<std::string>(), "double");
   EXPECT_EQ(j.at("target_observable").get<std::string>(), "");
   EXPECT_EQ(j.at("guard").size(), 3u);
   // Not averaged to a target, no settling cost recorded: absent, read back as such.
