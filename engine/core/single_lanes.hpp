@@ -1,9 +1,10 @@
-// Contacts in single precision (integration.precision = "single"): SingleLanes holds one float of each
-// of kSingleLanes contacts, twice as many per register as Lanes (16 with AVX-512, 8 with AVX2). The
+// Contacts in single precision (contact.precision = "single"): SingleLanes holds one float of each of
+// kSingleLanes contacts, twice as many per register as Lanes (16 with AVX-512, 8 with AVX2). The
 // contact laws are written for T = double and T = Lanes; SingleLanes lets the same text compile for
 // floats: a number (a law's k_n, a literal 0.5) becomes a float in every lane, comparisons give a
-// SingleMask for select(). Only the law runs in floats; the caller takes positions relative to each
-// other in double first (sim/pair_kernel.hpp), and forces are summed in double.
+// SingleMask for select(). Only the law runs in floats: the caller takes the two centres' difference in
+// double and rounds it (so r and the overlap carry float errors of ~1e-7 d, not of the positions' size;
+// sim/pair_kernel.hpp), and forces are summed in double.
 #pragma once
 
 #include <cmath>

@@ -59,7 +59,7 @@ class ForceFieldImpl final : public ForceField {
                    contact::ContactEnergy* energy) const {
     const auto& candidates = wall_candidates_[static_cast<std::size_t>(slot)];
     if (energy) dem::wall_forces<double>(wall_law_, p, wall, slot, candidates, dt, stats, wall_touching_, energy);
-    // scratch_.uniform is this list generation's: pair_forces<Lanes> found it just before.
+    // scratch_.uniform is this list generation's: the pair lanes (Lanes or SingleLanes) found it just before.
     else dem::wall_forces<Lanes>(wall_law_, p, wall, slot, candidates, dt, stats, wall_touching_,
                                  static_cast<contact::NoEnergyTally*>(nullptr),
                                  scratch_.uniform ? &*scratch_.uniform : nullptr);

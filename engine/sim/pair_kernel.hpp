@@ -172,12 +172,22 @@ template <class T, class Law, class Tally>
   const T inv_r = 1.0 / r;
   kin.n = dx * inv_r;
   kin.overlap = reach - r;
+  // Pass 1 found the pair touching in double, where r < reach then holds here too. In floats a grazing
+  // pair's r may round past the reach: it touches by less than floats resolve, so its overlap is zero,
+  // not negative (the Hertz law's square root would make it NaN). A NaN overlap stays NaN.
+  if constexpr (std::is_same_v<T, SingleLanes>) kin.overlap = select(kin.overlap < 0.0, constant<T>(0.0), kin.overlap);
   kin.overlap_ratio = uniform && uniform->unit_diameter ? kin.overlap : kin.overlap / reach;
   const T inv_sum = s.inv_ma + s.inv_mb;
-  if (uniform)  // no pair of two frozen grains is listed
-    kin.m_eff = select(inv_sum > uniform->inv_mass, constant<T>(uniform->m_eff_mobile), constant<T>(uniform->m_eff_frozen));
-  else
+  if (uniform) {  // no pair of two frozen grains is listed
+    if constexpr (std::is_same_v<T, SingleLanes>) {  // the general path's float operations on the one mass
+      const T inv = constant<T>(uniform->inv_mass);
+      kin.m_eff = select(inv_sum > inv, 1.0 / (inv + inv), 1.0 / (inv + 0.0));
+    } else {
+      kin.m_eff = select(inv_sum > uniform->inv_mass, constant<T>(uniform->m_eff_mobile), constant<T>(uniform->m_eff_frozen));
+    }
+  } else {
     kin.m_eff = 1.0 / inv_sum;  // = m_mobile against a frozen grain
+  }
   const Vec3T<T> v_rel = s.va - s.vb;
   kin.v_n = dot(v_rel, kin.n);
   // Lever arms to the contact point, taken on the plane where the two spheres intersect:

@@ -212,6 +212,8 @@ void Simulation::prepare(const std::vector<HistoryEntry>* history) {
 
 void Simulation::enable_energy_budget() {
   if (domain_) throw InputError("an energy budget is kept by serial runs only (output.energy_budget with more than one process)");
+  if (params_.contact.single_precision())  // its tally runs one contact at a time in double
+    throw InputError("an energy budget is kept of double-precision contacts only (output.energy_budget with contact.precision = \"single\")");
   if (!budget_) budget_.emplace();
 }
 

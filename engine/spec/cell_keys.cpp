@@ -86,9 +86,9 @@ const std::vector<KeyDef>& keys() {
     {
       KeyDef k{"contact", "precision", Kind::text, "-",
                "arithmetic of the grain-grain contact laws: \"double\", or \"single\" (mixed precision: each pair's "
-               "separation taken in double, the law in float lanes, twice as many contacts per instruction, forces "
-               "summed in double; walls stay double; not with output.energy_budget). The accuracy study's "
-               "`precision` row measures what it changes",
+               "centre difference taken in double and rounded, the law in float lanes, twice as many contacts per "
+               "instruction, forces summed in double; walls stay double; not with output.energy_budget). The "
+               "accuracy study's `precision` row measures what it changes",
                {}, {}, {}, [](Values& v) -> std::string& { return v.cell.contact.precision; }};
       k.choices = {"double", "single"};
       k.id_default = "\"double\"";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "scene/cell_run.hpp"
 #include "scene/insertion.hpp"
@@ -22,6 +23,16 @@ scene::CellConfig small_cell() {
   c.omega = 0.1;  // 7x the paper's, so that 100 tau of driving turns the disk 1.6 rad
   c.seed = 3;
   return c;
+}
+
+// The budget's tally evaluates each contact in double: a simulation with single-precision contacts
+// refuses to keep one (the spec refuses the pair of keys too: test_cell_spec_consistency).
+TEST(EnergyBudget, RefusedForSinglePrecisionContacts) {
+  scene::CellConfig c = small_cell();
+  c.contact.precision = "single";
+  Simulation sim = scene::build_cell(c);
+  EXPECT_THROW(sim.enable_energy_budget(), InputError);
+  EXPECT_EQ(sim.energy_budget(), nullptr);
 }
 
 TEST(EnergyBudget, DrivenCellClosesToOnePercentOfTheDriveWork) {

@@ -112,5 +112,13 @@ TEST(CellSpec, TheViscousTangentialLawNeedsDampingAndCheckDtOnlyLiftsTheContactT
   EXPECT_EQ(parse("", {"integration.check_dt=false"}).run_id, parse("").run_id);
 }
 
+TEST(CellSpec, SinglePrecisionIsRefusedWithAnEnergyBudgetAndReachesTheConfig) {
+  const std::string both = test::error_of("[contact]\nprecision = \"single\"\n[output]\nenergy_budget = true\n");
+  EXPECT_TRUE(test::starts_with(both, "cell.toml:4:17: ")) << both;  // located at the later key
+  EXPECT_TRUE(test::contains(both, "cannot keep the budget of contact.precision = \"single\"")) << both;
+  EXPECT_EQ(parse("[contact]\nprecision = \"single\"\n").config.contact.precision, "single");
+  EXPECT_TRUE(test::contains(test::error_of("[contact]\nprecision = \"half\"\n"), "must be one of \"double\", \"single\""));
+}
+
 }  // namespace
 }  // namespace dem

@@ -186,38 +186,39 @@ TEST(PairKernel, TangentialLawLanesEqualSingleContacts) {
 // compared bit for bit: forces, torques, wall histories and the stats; monodisperse and varied.
 TEST(PairKernel, WallContactsInLanesEqualOneByOne) {
   const Simulation& sim = driven_pack();
-  for (const bool varied : {false, true})
-  for (const double gamma_t : {0.0, 20.0}) {
-    ContactParams c = kParams;
-    c.gamma_t = gamma_t;
-    c.mu_wall = 0.3;  // another coefficient than the grains'
-    const auto field = make_force_field(c, sim.params().walls, sim.params().gravity);
-    ParticleStore p1 = varied ? varied_sizes(sim.particles()) : sim.particles(), p2 = p1;
-    NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
-    nl1.restore(sim.neighbors().state());
-    nl2.restore(sim.neighbors().state());
-    ContactStats c1, c2;
-    contact::ContactEnergy tally;
-    long wall_contacts = 0;
-    for (int step = 0; step < 5; ++step) {
-      c1.reset();
-      c2.reset();
-      field->compute(p1, nl1, 1e-4, c1, &tally);  // one contact at a time
-      field->compute(p2, nl2, 1e-4, c2, nullptr);  // in lanes
-      EXPECT_TRUE(same_bits(c1.max_overlap_ratio, c2.max_overlap_ratio));
-      EXPECT_EQ(c1.a, c2.a);
-      EXPECT_EQ(c1.wall, c2.wall);
-      for (std::size_t i = 0; i < p1.size(); ++i) {
-        ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << "force on grain " << i << " at step " << step;
-        ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << "torque on grain " << i << " at step " << step;
-      }
-      for (std::size_t slot = 0; slot < p1.wall_shear.size(); ++slot)
+  for (const bool varied : {false, true}) {
+    for (const double gamma_t : {0.0, 20.0}) {
+      ContactParams c = kParams;
+      c.gamma_t = gamma_t;
+      c.mu_wall = 0.3;  // another coefficient than the grains'
+      const auto field = make_force_field(c, sim.params().walls, sim.params().gravity);
+      ParticleStore p1 = varied ? varied_sizes(sim.particles()) : sim.particles(), p2 = p1;
+      NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
+      nl1.restore(sim.neighbors().state());
+      nl2.restore(sim.neighbors().state());
+      ContactStats c1, c2;
+      contact::ContactEnergy tally;
+      long wall_contacts = 0;
+      for (int step = 0; step < 5; ++step) {
+        c1.reset();
+        c2.reset();
+        field->compute(p1, nl1, 1e-4, c1, &tally);  // one contact at a time
+        field->compute(p2, nl2, 1e-4, c2, nullptr);  // in lanes
+        EXPECT_TRUE(same_bits(c1.max_overlap_ratio, c2.max_overlap_ratio));
+        EXPECT_EQ(c1.a, c2.a);
+        EXPECT_EQ(c1.wall, c2.wall);
         for (std::size_t i = 0; i < p1.size(); ++i) {
-          ASSERT_TRUE(same_bits(p1.wall_shear[slot][i], p2.wall_shear[slot][i])) << "wall " << slot << ", grain " << i;
-          wall_contacts += norm2(p1.wall_shear[slot][i]) > 0.0;
+          ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << "force on grain " << i << " at step " << step;
+          ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << "torque on grain " << i << " at step " << step;
         }
+        for (std::size_t slot = 0; slot < p1.wall_shear.size(); ++slot)
+          for (std::size_t i = 0; i < p1.size(); ++i) {
+            ASSERT_TRUE(same_bits(p1.wall_shear[slot][i], p2.wall_shear[slot][i])) << "wall " << slot << ", grain " << i;
+            wall_contacts += norm2(p1.wall_shear[slot][i]) > 0.0;
+          }
+      }
+      EXPECT_GT(wall_contacts, 5 * 40) << "the pack must press on its wall";
     }
-    EXPECT_GT(wall_contacts, 5 * 40) << "the pack must press on its wall";
   }
 }
 
@@ -264,6 +265,79 @@ TEST(PairKernel, SinglePrecisionLanesStayWithinFloatRounding) {
   const double slip_bound = kParams.mu * kParams.k_n / kParams.k_t * 2.4e-7;
   for (std::size_t k = 0; k < nl1.size(); ++k)
     ASSERT_LE(norm(nl1.shear()[k] - nl2.shear()[k]), 1e-6 * norm(nl1.shear()[k]) + slip_bound) << "pair " << k;
+}
+
+// Grazing pairs in single precision: pairs of grains of diameters 1 +- 0.1, 1e-9 d closer than their
+// mean diameter, touch in double (pass 1); in floats the rounded radii and distance often say they do
+// not (61 of these 400). Their overlap is then zero: every force finite, none larger than the double
+// overlap's. The test counts the float cases so that it means something.
+TEST(PairKernel, SinglePrecisionGrazingPairsStayFinite) {
+  using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
+  const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ParticleStore p;
+  int rounds_past = 0;
+  for (int k = 0; k < 400; ++k) {
+    Vec3 n{u(rng), u(rng), u(rng)};
+    n *= 1.0 / norm(n);
+    const double da = 1.0 + 0.1 * u(rng), db = 1.0 + 0.1 * u(rng);
+    const Vec3 a{10.0 * k, 0.0, 0.0}, b = a + (0.5 * (da + db) - 1e-9) * n;
+    const Vec3 dx = b - a;
+    const float fx = static_cast<float>(dx.x), fy = static_cast<float>(dx.y), fz = static_cast<float>(dx.z);
+    const float reach = static_cast<float>(0.5 * da) + static_cast<float>(0.5 * db);
+    rounds_past += std::sqrt(fx * fx + fy * fy + fz * fz) > reach;
+    p.add(a, {}, da, Family::mobile, static_cast<std::uint32_t>(2 * k));
+    p.add(b, {}, db, Family::mobile, static_cast<std::uint32_t>(2 * k + 1));
+  }
+  ASSERT_GT(rounds_past, 10);
+  NeighborList nl(0.2, true);
+  nl.build(p);
+  ContactScratch scratch;
+  ContactStats stats;
+  pair_forces<SingleLanes>(law, p, nl, 1e-4, stats, scratch);
+  EXPECT_EQ(stats.contacts, 400);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_TRUE(is_finite(p.f[i])) << "grain " << i;
+    ASSERT_LE(norm(p.f[i]), 1e-3) << "grain " << i;  // k_n delta^1.5, delta a few float ulps: < 1e-5
+  }
+}
+
+// With uniform grains the single lanes give the general single path's bits (reach, arms, overlap/d and
+// m_eff from the same float operations), so processes that differ only in whether their grains are
+// uniform agree on a shared pair. (m_eff's own rounding is not resolved here: a uniform m_eff rounded
+// from double, 1 ulp off at m = 1.7, changed no force of this pack.)
+TEST(PairKernel, SinglePrecisionUniformEqualsGeneral) {
+  using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
+  const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
+  const Simulation& sim = driven_pack();
+  for (const double mass : {1.0, 1.7}) {
+    ParticleStore p1 = sim.particles();
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> speed(-3.0, 3.0);
+    for (std::size_t i = 0; i < p1.size(); ++i)
+      if (p1.inv_mass[i] > 0.0) {
+        p1.mass[i] = mass, p1.inv_mass[i] = 1.0 / mass;
+        p1.v[i] = {speed(rng), speed(rng), speed(rng)};  // fast impacts, so that m_eff's last bit shows in the damping
+      }
+    ParticleStore p2 = p1;
+    NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
+    nl1.restore(sim.neighbors().state());
+    nl2.restore(sim.neighbors().state());
+    for (auto* p : {&p1, &p2})
+      for (std::size_t i = 0; i < p->size(); ++i) p->f[i] = p->t[i] = Vec3{};
+    ContactScratch s1, s2;
+    ContactStats c1, c2;
+    const std::size_t n1 = find_contacts<true>(p1, nl1, s1), n2 = find_contacts<true>(p2, nl2, s2);
+    const auto u = uniform_grains(p1);
+    ASSERT_TRUE(u.has_value());
+    contact_forces<SingleLanes>(law, p1, nl1, s1, n1, 1e-4, c1, static_cast<NoEnergyTally*>(nullptr), &*u);
+    contact_forces<SingleLanes>(law, p2, nl2, s2, n2, 1e-4, c2);  // general
+    for (std::size_t i = 0; i < p1.size(); ++i) {
+      ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << "m = " << mass << ", force on grain " << i;
+      ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << "m = " << mass << ", torque on grain " << i;
+    }
+  }
 }
 
 // The key reaches the step loop: a force field made with contact.precision = "single" says so and
