@@ -38,22 +38,21 @@ struct UniformGrains {
 
 // The grains' UniformGrains (ghosts included), or none if their radii or mobile masses differ.
 inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
-  std::optional<UniformGrains> u;
+  if (p.size() == 0) return std::nullopt;
+  UniformGrains u{};
+  u.radius = p.radius[0];
+  bool any_mobile = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.inv_mass[i] == 0.0) {
-      if (u && p.radius[i] != u->radius) return std::nullopt;
-      continue;
-    }
-    if (!u) u = UniformGrains{p.radius[i], p.inv_mass[i], p.mass[i], 0.0, false, 0.0, 0.0};
-    else if (p.radius[i] != u->radius || p.inv_mass[i] != u->inv_mass || p.mass[i] != u->mass) return std::nullopt;
+    if (p.radius[i] != u.radius) return std::nullopt;
+    if (p.inv_mass[i] == 0.0) continue;  // frozen
+    if (!any_mobile) u.inv_mass = p.inv_mass[i], u.mass = p.mass[i], any_mobile = true;
+    else if (p.inv_mass[i] != u.inv_mass || p.mass[i] != u.mass) return std::nullopt;
   }
-  if (!u) return std::nullopt;
-  for (std::size_t i = 0; i < p.size(); ++i)  // frozen grains before the first mobile one
-    if (p.radius[i] != u->radius) return std::nullopt;
-  u->diameter = u->radius + u->radius;
-  u->unit_diameter = u->diameter == 1.0;
-  u->m_eff_mobile = 1.0 / (u->inv_mass + u->inv_mass);
-  u->m_eff_frozen = 1.0 / (u->inv_mass + 0.0);
+  if (!any_mobile) return std::nullopt;
+  u.diameter = u.radius + u.radius;
+  u.unit_diameter = u.diameter == 1.0;
+  u.m_eff_mobile = 1.0 / (u.inv_mass + u.inv_mass);
+  u.m_eff_frozen = 1.0 / (u.inv_mass + 0.0);
   return u;
 }
 

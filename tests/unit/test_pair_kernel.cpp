@@ -59,6 +59,21 @@ ParticleStore varied_sizes(ParticleStore p) {
   return p;
 }
 
+// Two copies of a store with the driven pack's list and histories, forces and torques zeroed: one for
+// each of the two evaluations a test compares.
+struct TwoCopies {
+  ParticleStore p1, p2;
+  NeighborList nl1, nl2;
+};
+TwoCopies two_copies(const Simulation& sim, const ParticleStore& p) {
+  TwoCopies c{p, p, NeighborList(sim.params().skin, true), NeighborList(sim.params().skin, true)};
+  c.nl1.restore(sim.neighbors().state());
+  c.nl2.restore(sim.neighbors().state());
+  for (auto* q : {&c.p1, &c.p2})
+    for (std::size_t i = 0; i < q->size(); ++i) q->f[i] = q->t[i] = Vec3{};
+  return c;
+}
+
 TEST(PairKernel, UniformGrainsAreFoundAndRefused) {
   const ParticleStore p = driven_pack().particles();
   const auto u = uniform_grains(p);
@@ -192,10 +207,7 @@ TEST(PairKernel, WallContactsInLanesEqualOneByOne) {
       c.gamma_t = gamma_t;
       c.mu_wall = 0.3;  // another coefficient than the grains'
       const auto field = make_force_field(c, sim.params().walls, sim.params().gravity);
-      ParticleStore p1 = varied ? varied_sizes(sim.particles()) : sim.particles(), p2 = p1;
-      NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
-      nl1.restore(sim.neighbors().state());
-      nl2.restore(sim.neighbors().state());
+      auto [p1, p2, nl1, nl2] = two_copies(sim, varied ? varied_sizes(sim.particles()) : sim.particles());
       ContactStats c1, c2;
       contact::ContactEnergy tally;
       long wall_contacts = 0;
@@ -227,24 +239,21 @@ TEST(PairKernel, WallContactsInLanesEqualOneByOne) {
 // double and rounded to float, so the overlap delta = d - r carries an error of a few float ulps of d
 // (|delta_error| <= 4 * 2^-24 d, from r's rounding in the dot product, the square root and d - r); a
 // Hertz force k_n delta^1.5 moves by 1.5 k_n sqrt(delta) delta_error, at most
-// 1.5 * 2e5 * sqrt(0.01) * 2.4e-7 = 7.2e-3 m g per contact at the guard's 1% overlap; the float rounding
-// of the rest is 2^-24 relative. Bound per grain: its contacts times that, plus 1e-6 of its force.
+// 1.5 * 2e5 * sqrt(0.01) * 2.4e-7 = 7.2e-3 m g per contact at an overlap of 1% of d (the pack's largest
+// is asserted below it); the float rounding of the rest is 2^-24 relative. Bound per grain: its contacts
+// times that, plus 1e-6 of its force.
 TEST(PairKernel, SinglePrecisionLanesStayWithinFloatRounding) {
   using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
   const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
   const Simulation& sim = driven_pack();
-  ParticleStore p1 = sim.particles(), p2 = p1;
-  NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
-  nl1.restore(sim.neighbors().state());
-  nl2.restore(sim.neighbors().state());
-  for (auto* p : {&p1, &p2})
-    for (std::size_t i = 0; i < p->size(); ++i) p->f[i] = p->t[i] = Vec3{};
+  auto [p1, p2, nl1, nl2] = two_copies(sim, sim.particles());
   ContactScratch s1, s2;
   ContactStats c1, c2;
   pair_forces<Lanes>(law, p1, nl1, 1e-4, c1, s1);
   pair_forces<SingleLanes>(law, p2, nl2, 1e-4, c2, s2);
   ASSERT_EQ(c1.contacts, c2.contacts);
   ASSERT_GT(c1.contacts, 500);
+  ASSERT_LT(c1.max_overlap_ratio, 0.01);  // the bound's overlap
   std::vector<int> contacts(p1.size(), 0);
   for (std::size_t k = 0; k < nl1.size(); ++k)
     if (norm2(nl1.shear()[k]) > 0.0) ++contacts[nl1.first()[k]], ++contacts[nl1.second()[k]];
@@ -269,8 +278,8 @@ TEST(PairKernel, SinglePrecisionLanesStayWithinFloatRounding) {
 
 // Grazing pairs in single precision: pairs of grains of diameters 1 +- 0.1, 1e-9 d closer than their
 // mean diameter, touch in double (pass 1); in floats the rounded radii and distance often say they do
-// not (61 of these 400). Their overlap is then zero: every force finite, none larger than the double
-// overlap's. The test counts the float cases so that it means something.
+// not (the test prints how many). Their overlap is then zero: every force finite and tiny. The test
+// requires such cases, so that it means something.
 TEST(PairKernel, SinglePrecisionGrazingPairsStayFinite) {
   using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
   const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
@@ -290,6 +299,7 @@ TEST(PairKernel, SinglePrecisionGrazingPairsStayFinite) {
     p.add(a, {}, da, Family::mobile, static_cast<std::uint32_t>(2 * k));
     p.add(b, {}, db, Family::mobile, static_cast<std::uint32_t>(2 * k + 1));
   }
+  std::printf("[single] %d of 400 grazing pairs touch in double but not in floats\n", rounds_past);
   ASSERT_GT(rounds_past, 10);
   NeighborList nl(0.2, true);
   nl.build(p);
@@ -305,8 +315,8 @@ TEST(PairKernel, SinglePrecisionGrazingPairsStayFinite) {
 
 // With uniform grains the single lanes give the general single path's bits (reach, arms, overlap/d and
 // m_eff from the same float operations), so processes that differ only in whether their grains are
-// uniform agree on a shared pair. (m_eff's own rounding is not resolved here: a uniform m_eff rounded
-// from double, 1 ulp off at m = 1.7, changed no force of this pack.)
+// uniform agree on a shared pair. (Not resolved here: m_eff's last bit, which the damping of this pack's
+// contacts absorbs.)
 TEST(PairKernel, SinglePrecisionUniformEqualsGeneral) {
   using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
   const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
@@ -320,22 +330,17 @@ TEST(PairKernel, SinglePrecisionUniformEqualsGeneral) {
         p1.mass[i] = mass, p1.inv_mass[i] = 1.0 / mass;
         p1.v[i] = {speed(rng), speed(rng), speed(rng)};  // fast impacts, so that m_eff's last bit shows in the damping
       }
-    ParticleStore p2 = p1;
-    NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
-    nl1.restore(sim.neighbors().state());
-    nl2.restore(sim.neighbors().state());
-    for (auto* p : {&p1, &p2})
-      for (std::size_t i = 0; i < p->size(); ++i) p->f[i] = p->t[i] = Vec3{};
+    auto [q1, q2, nl1, nl2] = two_copies(sim, p1);
     ContactScratch s1, s2;
     ContactStats c1, c2;
-    const std::size_t n1 = find_contacts<true>(p1, nl1, s1), n2 = find_contacts<true>(p2, nl2, s2);
-    const auto u = uniform_grains(p1);
+    const std::size_t n1 = find_contacts<true>(q1, nl1, s1), n2 = find_contacts<true>(q2, nl2, s2);
+    const auto u = uniform_grains(q1);
     ASSERT_TRUE(u.has_value());
-    contact_forces<SingleLanes>(law, p1, nl1, s1, n1, 1e-4, c1, static_cast<NoEnergyTally*>(nullptr), &*u);
-    contact_forces<SingleLanes>(law, p2, nl2, s2, n2, 1e-4, c2);  // general
-    for (std::size_t i = 0; i < p1.size(); ++i) {
-      ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << "m = " << mass << ", force on grain " << i;
-      ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << "m = " << mass << ", torque on grain " << i;
+    contact_forces<SingleLanes>(law, q1, nl1, s1, n1, 1e-4, c1, static_cast<NoEnergyTally*>(nullptr), &*u);
+    contact_forces<SingleLanes>(law, q2, nl2, s2, n2, 1e-4, c2);  // general
+    for (std::size_t i = 0; i < q1.size(); ++i) {
+      ASSERT_TRUE(same_bits(q1.f[i], q2.f[i])) << "m = " << mass << ", force on grain " << i;
+      ASSERT_TRUE(same_bits(q1.t[i], q2.t[i])) << "m = " << mass << ", torque on grain " << i;
     }
   }
 }
@@ -351,10 +356,7 @@ TEST(PairKernel, PrecisionKeyReachesTheForceField) {
   const auto field_single = make_force_field(single, sim.params().walls, sim.params().gravity);
   EXPECT_EQ(field_double->describe().find("single precision"), std::string::npos);
   EXPECT_NE(field_single->describe().find("grain-grain contacts in single precision"), std::string::npos);
-  ParticleStore p1 = sim.particles(), p2 = p1;
-  NeighborList nl1(sim.params().skin, true), nl2(sim.params().skin, true);
-  nl1.restore(sim.neighbors().state());
-  nl2.restore(sim.neighbors().state());
+  auto [p1, p2, nl1, nl2] = two_copies(sim, sim.particles());
   ContactStats c1, c2;
   field_double->compute(p1, nl1, 1e-4, c1, nullptr);
   field_single->compute(p2, nl2, 1e-4, c2, nullptr);
