@@ -2,10 +2,12 @@ shear3d_find_package(libgtest-dev GTest)  # SHEAR3D_BUILD_TESTS=OFF builds witho
 shear3d_find_package(libxml2-dev LibXml2)  # tests/unit/test_io_xdmf_sidecars.cpp parses the XDMF sidecars
 include(GoogleTest)
 
-# shear3d_add_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its cases
-# discovered into CTest with the given label (unit | physics | io | cli); COST orders the long ones first.
+# shear3d_add_test(NAME LABEL [WHOLE_UNDER_SANITIZERS] SOURCES... [LIBS ...]): one GoogleTest executable,
+# its cases discovered into CTest with the given label (unit | physics | io | cli); COST orders the long
+# ones first. WHOLE_UNDER_SANITIZERS: with SHEAR3D_SANITIZE, one CTest entry runs all its cases in one
+# process, for cases that share an expensive fixture (built once per process).
 function(shear3d_add_test name label)
-  cmake_parse_arguments(T "" "COST" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "WHOLE_UNDER_SANITIZERS" "COST" "SOURCES;LIBS" ${ARGN})
   if(NOT T_COST)
     set(T_COST 0)
   endif()
@@ -13,7 +15,12 @@ function(shear3d_add_test name label)
   target_link_libraries(${name} PRIVATE shear3d_physics ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${T_COST} DISCOVERY_TIMEOUT 60)
+  if(T_WHOLE_UNDER_SANITIZERS AND SHEAR3D_SANITIZE)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS ${label} COST ${T_COST})
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${T_COST} DISCOVERY_TIMEOUT 60)
+  endif()
   if(label MATCHES "^(unit|physics|hard|fuzz)$")
     set_property(GLOBAL APPEND PROPERTY SHEAR3D_SANITIZER_TESTS ${name})
   endif()
@@ -25,12 +32,22 @@ shear3d_add_test(test_sliding_friction physics SOURCES physics/test_sliding_fric
 shear3d_add_test(test_tangential_spring unit SOURCES unit/test_tangential_spring.cpp)
 # The batched kernel as the engine builds it, and the 2- and 4-lane kernels that builds for older CPUs
 # run (instantiated here at that instruction set, in a binary linked with this build's library).
-shear3d_add_test(test_pair_kernel unit SOURCES unit/test_pair_kernel.cpp)
+# Under the sanitizers its cases run in one process, which builds the driven pack they share once (34 s
+# there) instead of once a case.
+shear3d_add_test(test_pair_kernel unit WHOLE_UNDER_SANITIZERS COST 100 SOURCES unit/test_pair_kernel.cpp)
 target_compile_options(test_pair_kernel PRIVATE ${SHEAR3D_SIMD_FLAGS})
 shear3d_add_test(test_pair_kernel_sse2 unit SOURCES unit/test_pair_kernel.cpp)
 if(SHEAR3D_SIMD_RESOLVED STREQUAL "avx512")
   shear3d_add_test(test_pair_kernel_avx2 unit SOURCES unit/test_pair_kernel.cpp)
   target_compile_options(test_pair_kernel_avx2 PRIVATE ${SHEAR3D_SIMD_FLAGS_avx2})
+endif()
+# The record and mask moves of the passes in lanes, for each instruction set as above.
+shear3d_add_test(test_lane_records unit SOURCES unit/test_lane_records.cpp)
+target_compile_options(test_lane_records PRIVATE ${SHEAR3D_SIMD_FLAGS})
+shear3d_add_test(test_lane_records_sse2 unit SOURCES unit/test_lane_records.cpp)
+if(SHEAR3D_SIMD_RESOLVED STREQUAL "avx512")
+  shear3d_add_test(test_lane_records_avx2 unit SOURCES unit/test_lane_records.cpp)
+  target_compile_options(test_lane_records_avx2 PRIVATE ${SHEAR3D_SIMD_FLAGS_avx2})
 endif()
 shear3d_add_test(test_neighbor_list unit SOURCES unit/test_neighbor_list.cpp)
 shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp)
@@ -144,7 +161,7 @@ add_dependencies(test_fuzz_cli shear3d)
 # other instruction sets (the same source as test_pair_kernel), and the random bottom's long runs.
 get_property(sanitizer_tests GLOBAL PROPERTY SHEAR3D_SANITIZER_TESTS)
 list(REMOVE_ITEM sanitizer_tests test_figure_settings test_fuzz_cli test_fuzz_specs test_fuzz_lammps test_fuzz_checkpoint
-                                 test_pair_kernel_sse2 test_pair_kernel_avx2 test_random_bottom)
+                                 test_pair_kernel_sse2 test_pair_kernel_avx2 test_lane_records_sse2 test_lane_records_avx2 test_random_bottom)
 add_custom_target(sanitizer_tests DEPENDS ${sanitizer_tests})
 
 # Conventions: --version, CITATION.cff, a bare `make` printing help, scripts/install-deps without apt.

@@ -9,11 +9,16 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
 #include "contact/contact_law.hpp"
+#include "core/lane_mask.hpp"
+#include "core/lane_transpose.hpp"
 #include "core/lanes.hpp"
 #include "core/single_lanes.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -56,18 +61,65 @@ inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
   return u;
 }
 
+// What pass 2 reads of one grain, packed into three 32-byte records, so that a batch loads a grain
+// with three vector loads and transposes them into lanes (core/lane_transpose.hpp), where gathering the
+// ten doubles from four arrays one by one took most of pass 2's time. Copied from the store each step
+// (pack_grains), before both passes in lanes.
+struct alignas(32) GrainRecord {
+  Quad position_inv_mass;  // x, y, z, 1/m
+  Quad velocity_radius;    // v_x, v_y, v_z, R
+  Quad spin;               // w_x, w_y, w_z, 0
+};
+
 // Scratch of a step, reused: the list index of each contact (its grains are nl.first()[k] and
 // nl.second()[k]), which listed pairs touched at the last evaluation (for the list generation
 // `touched_of`), and whether the grains are uniform (found at each list generation: radii and masses
 // change only where the list is rebuilt).
 struct ContactScratch {
   std::vector<std::uint32_t> pair;
+  std::vector<GrainRecord> grains;  // this step's pack_grains, for the passes in Lanes
   std::vector<std::uint8_t> touched;
   std::uint64_t touched_of = 0;
   std::optional<UniformGrains> uniform;
   std::uint64_t uniform_of = 0;
   std::size_t uniform_size = 0;
 };
+
+// The grains' records for this step's passes in Lanes.
+inline void pack_grains(const ParticleStore& p, ContactScratch& scratch) {
+  scratch.grains.resize(p.size());
+  GrainRecord* __restrict out = scratch.grains.data();
+  const std::size_t n = p.size();
+  // Grain i's vector and the next one's first component in one load, its fourth replaced (all but
+  // the last grain, which has no next one).
+  auto with = [](const Vec3* a, std::size_t i, double fourth) __attribute__((always_inline)) {
+    Quad q;
+    std::memcpy(&q, &a[i], sizeof q);
+    q[3] = fourth;
+    return q;
+  };
+  const Vec3* __restrict x = p.x.data();
+  const Vec3* __restrict v = p.v.data();
+  const Vec3* __restrict w = p.w.data();
+  const double* __restrict inv_mass = p.inv_mass.data();
+  const double* __restrict radius = p.radius.data();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    out[i].position_inv_mass = with(x, i, inv_mass[i]);
+    out[i].velocity_radius = with(v, i, radius[i]);
+    out[i].spin = with(w, i, 0.0);
+  }
+  for (std::size_t i = n > 0 ? n - 1 : 0; i < n; ++i) {
+    out[i].position_inv_mass = Quad{x[i].x, x[i].y, x[i].z, inv_mass[i]};
+    out[i].velocity_radius = Quad{v[i].x, v[i].y, v[i].z, radius[i]};
+    out[i].spin = Quad{w[i].x, w[i].y, w[i].z, 0.0};
+  }
+}
+
+// What the passes in Lanes say if pack_grains did not precede them. (Out of line: a throw inside the
+// kernels made GCC 12's vectoriser crash on them.)
+[[noreturn, gnu::noinline, gnu::cold]] inline void throw_unpacked(const char* pass) {
+  throw std::logic_error(std::string(pass) + " in Lanes: pack_grains was not called for this store");
+}
 
 // scratch.uniform for this list generation.
 inline const std::optional<UniformGrains>& find_uniform(const ParticleStore& p, const NeighborList& nl, ContactScratch& scratch) {
@@ -137,6 +189,70 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
         if (touched_before[k] > static_cast<std::uint8_t>(touching)) history[k] = Vec3{};  // one branch, not two
         touched_before[k] = touching;
       }
+    }
+  }
+  return n;
+}
+
+// Pass 1 in Lanes, on the records of pack_grains: the pairs find_contacts finds, in list order, with
+// the same IEEE operations per pair, kLanes listed pairs at a time. The touching ones' indices are
+// packed (core/lane_mask.hpp), and their touched bytes written at once; the histories of pairs that
+// separated (rare) are zeroed one by one. With `uniform` the reach is its diameter.
+template <bool WithHistory>
+std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, ContactScratch& out,
+                                   const UniformGrains* uniform) {
+  if (out.grains.size() != p.size()) throw_unpacked("find_contacts_in_lanes");
+  const std::uint32_t* __restrict first = nl.first().data();
+  const std::uint32_t* __restrict second = nl.second().data();
+  const GrainRecord* __restrict grains = out.grains.data();
+  Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
+  const std::size_t listed = nl.size();
+  out.pair.resize(listed + kLanes);  // pack_set_lanes may write kLanes past the last contact
+  if (WithHistory && (out.touched_of != nl.generation() || out.touched.size() != listed)) {
+    out.touched.assign(listed, 1);  // a new list: any pair may hold a history
+    out.touched_of = nl.generation();
+  }
+  std::uint8_t* __restrict touched_before = out.touched.data();
+  std::uint32_t* __restrict pair = out.pair.data();
+  std::size_t n = 0;
+  std::size_t k0 = 0;
+  for (; k0 + kLanes <= listed; k0 += kLanes) {
+    Lanes q[4];
+    transpose_records([&](int j) -> const Quad& { return grains[first[k0 + j]].position_inv_mass; }, q);
+    const Vec3T<Lanes> xa{q[0], q[1], q[2]};
+    transpose_records([&](int j) -> const Quad& { return grains[second[k0 + j]].position_inv_mass; }, q);
+    const Vec3T<Lanes> xb{q[0], q[1], q[2]};
+    Lanes reach;
+    if (uniform) {
+      reach = broadcast(uniform->diameter);
+    } else {
+      transpose_records([&](int j) -> const Quad& { return grains[first[k0 + j]].velocity_radius; }, q);
+      const Lanes ra = q[3];
+      transpose_records([&](int j) -> const Quad& { return grains[second[k0 + j]].velocity_radius; }, q);
+      reach = ra + q[3];
+    }
+    const unsigned touching = mask_bits(norm2(xa - xb) < reach * reach);
+    n += pack_set_lanes(touching, static_cast<std::uint32_t>(k0), pair + n);
+    if constexpr (WithHistory) {
+      std::uint64_t before = 0;
+      std::memcpy(&before, touched_before + k0, kLanes);
+      const std::uint64_t now = spread_to_bytes(touching);
+      std::memcpy(touched_before + k0, &now, kLanes);
+      if (const std::uint64_t separated = before & ~now)
+        for (int j = 0; j < kLanes; ++j)
+          if ((separated >> (8 * j)) & 1u) history[k0 + j] = Vec3{};
+    }
+  }
+  const double* __restrict radius = p.radius.data();
+  const Vec3* __restrict x = p.x.data();
+  for (std::size_t k = k0; k < listed; ++k) {  // the last listed pairs, fewer than kLanes, as find_contacts
+    const double reach = radius[first[k]] + radius[second[k]];
+    const bool touching = norm2(x[first[k]] - x[second[k]]) < reach * reach;
+    pair[n] = static_cast<std::uint32_t>(k);
+    n += touching ? 1 : 0;
+    if constexpr (WithHistory) {
+      if (touched_before[k] > static_cast<std::uint8_t>(touching)) history[k] = Vec3{};
+      touched_before[k] = touching;
     }
   }
   return n;
@@ -243,6 +359,8 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
   const double* __restrict inv_mass = p.inv_mass.data();
   Vec3* __restrict f = p.f.data();
   Vec3* __restrict t = p.t.data();
+  const GrainRecord* __restrict grains = contacts.grains.data();
+  const std::size_t listed = nl.size();
   ContactStats local;  // kept in registers: stats may alias nothing in the loop
   std::uint32_t ka[kChunk][W], ia[kChunk][W], ib[kChunk][W];
   PairState<T> state[kChunk];
@@ -255,6 +373,51 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
       const std::size_t c0 = chunk0 + static_cast<std::size_t>(b) * W;
       const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
       PairState<T>& s = state[b];
+      if constexpr (std::is_same_v<T, Lanes>) {
+        for (int j = 0; j < W; ++j) {
+          const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
+          const std::uint32_t k = contacts.pair[c];
+          ka[b][j] = k;
+          ia[b][j] = first[k];
+          ib[b][j] = second[k];
+        }
+        Lanes q[4];
+        if constexpr (Law::has_history) {
+          // A history and the next one's first component in one load, when there is a next one (the
+          // lanes' list indices increase, so only the last lane's needs the check).
+          if (ka[b][W - 1] + 1 < listed) {
+            transpose_records([&](int j) {
+              Quad h;
+              std::memcpy(&h, &history[ka[b][j]], sizeof h);
+              return h;
+            }, q);
+            s.shear = {q[0], q[1], q[2]};
+          } else {
+            for (int j = 0; j < W; ++j) lanes::set(s.shear, j, history[ka[b][j]]);
+          }
+        }
+        const std::uint32_t* ja = ia[b];
+        const std::uint32_t* jb = ib[b];
+        transpose_records([&](int j) -> const Quad& { return grains[ja[j]].position_inv_mass; }, q);
+        s.xa = {q[0], q[1], q[2]};
+        s.inv_ma = q[3];
+        transpose_records([&](int j) -> const Quad& { return grains[jb[j]].position_inv_mass; }, q);
+        s.xb = {q[0], q[1], q[2]};
+        s.inv_mb = q[3];
+        transpose_records([&](int j) -> const Quad& { return grains[ja[j]].velocity_radius; }, q);
+        s.va = {q[0], q[1], q[2]};
+        if constexpr (!Uniform) s.ra = q[3];
+        transpose_records([&](int j) -> const Quad& { return grains[jb[j]].velocity_radius; }, q);
+        s.vb = {q[0], q[1], q[2]};
+        if constexpr (!Uniform) s.rb = q[3];
+        if constexpr (kTangential) {
+          transpose_records([&](int j) -> const Quad& { return grains[ja[j]].spin; }, q);
+          s.wa = {q[0], q[1], q[2]};
+          transpose_records([&](int j) -> const Quad& { return grains[jb[j]].spin; }, q);
+          s.wb = {q[0], q[1], q[2]};
+        }
+        continue;
+      }
       for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
         const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
         const std::uint32_t k = contacts.pair[c], i = first[k], m = second[k];
@@ -318,6 +481,7 @@ template <class T, class Law, class Tally = contact::NoEnergyTally>
 void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
                     std::size_t n_contacts, double dt, ContactStats& stats, Tally* tally = nullptr,
                     const UniformGrains* uniform = nullptr) {
+  if (std::is_same_v<T, Lanes> && contacts.grains.size() != p.size()) throw_unpacked("contact_forces");
   if (uniform) {
     const UniformGrains u = *uniform;  // a local: the kernel then knows it is there
     contact_forces_of<T, true>(law, p, nl, contacts, n_contacts, dt, stats, tally, &u);
@@ -330,11 +494,17 @@ void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const Co
 template <class T, class Law, class Tally = contact::NoEnergyTally>
 void pair_forces(const Law& law, ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats,
                  ContactScratch& scratch, Tally* tally = nullptr) {
-  const std::size_t n = find_contacts<Law::has_history>(p, nl, scratch);
   const UniformGrains* uniform = nullptr;
   if constexpr (!std::is_same_v<T, double>) {
     const auto& u = find_uniform(p, nl, scratch);
     if (u) uniform = &*u;
+  }
+  std::size_t n = 0;
+  if constexpr (std::is_same_v<T, Lanes>) {
+    pack_grains(p, scratch);
+    n = find_contacts_in_lanes<Law::has_history>(p, nl, scratch, uniform);
+  } else {
+    n = find_contacts<Law::has_history>(p, nl, scratch);
   }
   contact_forces<T>(law, p, nl, scratch, n, dt, stats, tally, uniform);
 }

@@ -393,5 +393,96 @@ TEST(PairKernel, PartialBatchesApplyEachContactOnce) {
   }
 }
 
+// Pass 1 in lanes (find_contacts_in_lanes, on pack_grains's records) against find_contacts: the same
+// contacts in the same order, the same touched flags, and the same histories zeroed where pairs
+// separate. Grains are moved between the calls by up to 0.1 d, within the list's skin, so that
+// contacts open and close.
+TEST(PairKernel, PassOneInLanesFindsTheSamePairs) {
+  const Simulation& sim = driven_pack();
+  for (const bool varied : {false, true}) {
+    auto [p1, p2, nl1, nl2] = two_copies(sim, varied ? varied_sizes(sim.particles()) : sim.particles());
+    ContactScratch s1, s2;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> step(-0.05, 0.05);
+    long separated = 0;
+    for (int call = 0; call < 4; ++call) {
+      const std::vector<Vec3> history_before = nl1.shear();
+      const std::size_t n1 = find_contacts<true>(p1, nl1, s1);
+      pack_grains(p2, s2);
+      const auto u = uniform_grains(p2);
+      ASSERT_EQ(u.has_value(), !varied);
+      const std::size_t n2 = find_contacts_in_lanes<true>(p2, nl2, s2, u ? &*u : nullptr);
+      ASSERT_EQ(n1, n2) << "call " << call;
+      ASSERT_GT(n1, 500u);
+      for (std::size_t c = 0; c < n1; ++c) ASSERT_EQ(s1.pair[c], s2.pair[c]) << "contact " << c;
+      ASSERT_EQ(s1.touched, s2.touched);
+      for (std::size_t k = 0; k < nl1.size(); ++k) {
+        ASSERT_TRUE(same_bits(nl1.shear()[k], nl2.shear()[k])) << "history " << k;
+        separated += !(nl1.shear()[k] == history_before[k]);
+      }
+      for (std::size_t i = 0; i < p1.size(); ++i) {
+        p1.x[i] += Vec3{step(rng), step(rng), step(rng)};
+        p2.x[i] = p1.x[i];
+      }
+    }
+    EXPECT_GT(separated, 0) << "no history was zeroed: the test would not see a wrong zeroing";
+  }
+}
+
+// A row of grains along x, 0.99 d apart, listed with a small skin: every listed pair touches, the last
+// listed pair among them, and the last grain of the store takes part, which the lanes' record loads
+// treat apart (they read four doubles where there are three and the next grain's first). Lanes against
+// one contact at a time, bit for bit, over several steps so that histories carry over.
+TEST(PairKernel, LastGrainAndLastListedPairInLanesEqualOneByOne) {
+  using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
+  const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
+  for (int grains = 2; grains <= 3 * kLanes + 1; ++grains) {
+    ParticleStore p;
+    for (int k = 0; k < grains; ++k)
+      p.add({0.99 * k, 0.0, 0.0}, {0.0, 0.01 * (k % 3), -0.02 * (k % 2)}, 1.0, Family::mobile, static_cast<std::uint32_t>(k));
+    for (int k = 0; k < grains; ++k) p.w[static_cast<std::size_t>(k)] = {0.1 * k, -0.05, 0.02 * k};
+    ParticleStore p1 = p, p2 = p;
+    NeighborList nl1(0.2, true), nl2(0.2, true);
+    nl1.build(p1);
+    nl2.build(p2);
+    ASSERT_EQ(nl1.size(), static_cast<std::size_t>(grains - 1));
+    ContactScratch s1, s2;
+    for (int step = 0; step < 3; ++step) {
+      for (auto* q : {&p1, &p2})
+        for (std::size_t i = 0; i < q->size(); ++i) q->f[i] = q->t[i] = Vec3{};
+      ContactStats c1, c2;
+      pair_forces<double>(law, p1, nl1, 1e-4, c1, s1);
+      pair_forces<Lanes>(law, p2, nl2, 1e-4, c2, s2);
+      ASSERT_EQ(c1.contacts, grains - 1);
+      ASSERT_EQ(c2.contacts, grains - 1);
+      for (std::size_t i = 0; i < p1.size(); ++i) {
+        ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << grains << " grains, force on " << i;
+        ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << grains << " grains, torque on " << i;
+      }
+      for (std::size_t k = 0; k < nl1.size(); ++k)
+        ASSERT_TRUE(same_bits(nl1.shear()[k], nl2.shear()[k])) << grains << " grains, history " << k;
+      ASSERT_NE(nl2.shear().back(), Vec3{}) << "the last pair's history is written";
+    }
+  }
+}
+
+// The passes in lanes read the records of pack_grains; called without them they say so.
+TEST(PairKernel, LanesWithoutRecordsAreRefused) {
+  using Law = ContactLaw<HookeNormal, NoNormalDamping, NoTangential>;
+  const Law law{{1000.0}, {}, {}};
+  ParticleStore p;
+  p.add({0, 0, 0}, {}, 1.0, Family::mobile, 0);
+  p.add({0.99, 0, 0}, {}, 1.0, Family::mobile, 1);
+  NeighborList nl(0.2, false);
+  nl.build(p);
+  ContactScratch scratch;
+  ContactStats stats;
+  const std::size_t n = find_contacts<false>(p, nl, scratch);
+  EXPECT_THROW(contact_forces<Lanes>(law, p, nl, scratch, n, 1e-4, stats), std::logic_error);
+  EXPECT_THROW(find_contacts_in_lanes<false>(p, nl, scratch, nullptr), std::logic_error);
+  pack_grains(p, scratch);
+  EXPECT_NO_THROW(contact_forces<Lanes>(law, p, nl, scratch, n, 1e-4, stats));
+}
+
 }  // namespace
 }  // namespace dem
