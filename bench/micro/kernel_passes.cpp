@@ -1,7 +1,6 @@
 // The step's hot parts one by one on one settled, driven pack of the split-bottom cell (R_s = 10 d,
 // H = 0.9 R_s, ~5,900 grains; the scene of bench/compare-lammps): the neighbour-list build, the spatial
-// sort, the records the passes in lanes read (pack_grains), pass 1 (which listed pairs touch) one pair
-// at a time and in lanes, pass 2 (the contact law) in lanes and one contact at a time, and the whole
+// sort, pass 1 (which listed pairs touch) one pair at a time and in lanes, pass 2 (the contact law) in lanes and one contact at a time, and the whole
 // force field. Positions are frozen, so each pass sees the same contacts every call.
 // Run: build/bin/bench_kernel_passes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -52,23 +51,12 @@ void BM_neighbor_build(benchmark::State& state) {
   per_grain(state, sim.particles().size(), nl.size(), sim.last_contacts().contacts);
 }
 
-void BM_pack_grains(benchmark::State& state) {
-  const Simulation& sim = scene().sim;
-  ContactScratch scratch;
-  for (auto _ : state) {
-    pack_grains(sim.particles(), scratch);
-    benchmark::DoNotOptimize(scratch.grains.data());
-  }
-  per_grain(state, sim.particles().size(), sim.neighbors().size(), sim.last_contacts().contacts);
-}
-
 template <bool InLanes>
 void BM_find_contacts(benchmark::State& state) {
   const Simulation& sim = scene().sim;
   NeighborList nl(sim.params().skin, true);
   nl.restore(sim.neighbors().state());
   ContactScratch scratch;
-  pack_grains(sim.particles(), scratch);
   const auto uniform = uniform_grains(sim.particles());
   std::size_t n = 0;
   for (auto _ : state) {
@@ -87,7 +75,6 @@ void BM_contact_forces(benchmark::State& state) {
   nl.restore(sim.neighbors().state());
   ContactScratch scratch;
   const std::size_t n = find_contacts<true>(p, nl, scratch);
-  pack_grains(p, scratch);  // its own benchmark, BM_pack_grains
   const auto uniform = uniform_grains(p);
   ContactStats stats;
   for (auto _ : state) {
@@ -114,7 +101,6 @@ void BM_force_field(benchmark::State& state) {
 }
 
 BENCHMARK(BM_neighbor_build);
-BENCHMARK(BM_pack_grains);
 BENCHMARK(BM_find_contacts<false>)->Name("BM_find_contacts_one_by_one");
 BENCHMARK(BM_find_contacts<true>)->Name("BM_find_contacts_lanes");
 BENCHMARK(BM_contact_forces<Lanes>)->Name("BM_contact_forces_lanes");

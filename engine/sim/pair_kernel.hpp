@@ -61,14 +61,28 @@ inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
   return u;
 }
 
-// What pass 2 reads of one grain, packed into three 32-byte records, so that a batch loads a grain
-// with three vector loads and transposes them into lanes (core/lane_transpose.hpp), where gathering the
-// ten doubles from four arrays one by one took most of pass 2's time. Copied from the store each step
-// (pack_grains), before both passes in lanes.
-struct alignas(32) GrainRecord {
-  Quad position_inv_mass;  // x, y, z, 1/m
-  Quad velocity_radius;    // v_x, v_y, v_z, R
-  Quad spin;               // w_x, w_y, w_z, 0
+// A Vec3 array read as Quads for transpose_records (core/lane_transpose.hpp): element i's three
+// components in one vector load, whose fourth lane holds the next element's first component and is not
+// used. The last element, which has no next one, is read from a padded copy. So a batch loads a grain's
+// position, velocity or spin with one load each and a transpose, where gathering the doubles one by one
+// took most of the passes' time, and the arrays stay as dense as they are: neighbours' state shares
+// cache lines, which a padded copy would spread (and copying it each step costs its own traffic).
+class Vec3Quads {
+ public:
+  Vec3Quads(const Vec3* a, std::size_t n) : a_(a), last_index_(n == 0 ? 0 : n - 1) {
+    if (n > 0) last_ = Quad{a[n - 1].x, a[n - 1].y, a[n - 1].z, 0.0};
+  }
+  [[gnu::always_inline]] Quad operator[](std::uint32_t i) const {
+    const void* src = i < last_index_ ? static_cast<const void*>(&a_[i]) : static_cast<const void*>(&last_);
+    Quad q;
+    std::memcpy(&q, src, sizeof q);
+    return q;
+  }
+
+ private:
+  const Vec3* a_;
+  std::size_t last_index_;
+  Quad last_{};
 };
 
 // Scratch of a step, reused: the list index of each contact (its grains are nl.first()[k] and
@@ -77,49 +91,12 @@ struct alignas(32) GrainRecord {
 // change only where the list is rebuilt).
 struct ContactScratch {
   std::vector<std::uint32_t> pair;
-  std::vector<GrainRecord> grains;  // this step's pack_grains, for the passes in Lanes
   std::vector<std::uint8_t> touched;
   std::uint64_t touched_of = 0;
   std::optional<UniformGrains> uniform;
   std::uint64_t uniform_of = 0;
   std::size_t uniform_size = 0;
 };
-
-// The grains' records for this step's passes in Lanes.
-inline void pack_grains(const ParticleStore& p, ContactScratch& scratch) {
-  scratch.grains.resize(p.size());
-  GrainRecord* __restrict out = scratch.grains.data();
-  const std::size_t n = p.size();
-  // Grain i's vector and the next one's first component in one load, its fourth replaced (all but
-  // the last grain, which has no next one).
-  auto with = [](const Vec3* a, std::size_t i, double fourth) __attribute__((always_inline)) {
-    Quad q;
-    std::memcpy(&q, &a[i], sizeof q);
-    q[3] = fourth;
-    return q;
-  };
-  const Vec3* __restrict x = p.x.data();
-  const Vec3* __restrict v = p.v.data();
-  const Vec3* __restrict w = p.w.data();
-  const double* __restrict inv_mass = p.inv_mass.data();
-  const double* __restrict radius = p.radius.data();
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    out[i].position_inv_mass = with(x, i, inv_mass[i]);
-    out[i].velocity_radius = with(v, i, radius[i]);
-    out[i].spin = with(w, i, 0.0);
-  }
-  for (std::size_t i = n > 0 ? n - 1 : 0; i < n; ++i) {
-    out[i].position_inv_mass = Quad{x[i].x, x[i].y, x[i].z, inv_mass[i]};
-    out[i].velocity_radius = Quad{v[i].x, v[i].y, v[i].z, radius[i]};
-    out[i].spin = Quad{w[i].x, w[i].y, w[i].z, 0.0};
-  }
-}
-
-// What the passes in Lanes say if pack_grains did not precede them. (Out of line: a throw inside the
-// kernels made GCC 12's vectoriser crash on them.)
-[[noreturn, gnu::noinline, gnu::cold]] inline void throw_unpacked(const char* pass) {
-  throw std::logic_error(std::string(pass) + " in Lanes: pack_grains was not called for this store");
-}
 
 // scratch.uniform for this list generation.
 inline const std::optional<UniformGrains>& find_uniform(const ParticleStore& p, const NeighborList& nl, ContactScratch& scratch) {
@@ -194,17 +171,17 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
   return n;
 }
 
-// Pass 1 in Lanes, on the records of pack_grains: the pairs find_contacts finds, in list order, with
-// the same IEEE operations per pair, kLanes listed pairs at a time. The touching ones' indices are
+// Pass 1 in Lanes: the pairs find_contacts finds, in list order, with the same IEEE operations per
+// pair, kLanes listed pairs at a time (positions loaded through Vec3Quads). The touching ones' indices are
 // packed (core/lane_mask.hpp), and their touched bytes written at once; the histories of pairs that
 // separated (rare) are zeroed one by one. With `uniform` the reach is its diameter.
 template <bool WithHistory>
 std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, ContactScratch& out,
                                    const UniformGrains* uniform) {
-  if (out.grains.size() != p.size()) throw_unpacked("find_contacts_in_lanes");
   const std::uint32_t* __restrict first = nl.first().data();
   const std::uint32_t* __restrict second = nl.second().data();
-  const GrainRecord* __restrict grains = out.grains.data();
+  const Vec3Quads x(p.x.data(), p.size());
+  const double* __restrict radius = p.radius.data();
   Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
   const std::size_t listed = nl.size();
   out.pair.resize(listed + kLanes);  // pack_set_lanes may write kLanes past the last contact
@@ -218,18 +195,17 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   std::size_t k0 = 0;
   for (; k0 + kLanes <= listed; k0 += kLanes) {
     Lanes q[4];
-    transpose_records([&](int j) -> const Quad& { return grains[first[k0 + j]].position_inv_mass; }, q);
+    transpose_records([&](int j) { return x[first[k0 + j]]; }, q);
     const Vec3T<Lanes> xa{q[0], q[1], q[2]};
-    transpose_records([&](int j) -> const Quad& { return grains[second[k0 + j]].position_inv_mass; }, q);
+    transpose_records([&](int j) { return x[second[k0 + j]]; }, q);
     const Vec3T<Lanes> xb{q[0], q[1], q[2]};
     Lanes reach;
     if (uniform) {
       reach = broadcast(uniform->diameter);
     } else {
-      transpose_records([&](int j) -> const Quad& { return grains[first[k0 + j]].velocity_radius; }, q);
-      const Lanes ra = q[3];
-      transpose_records([&](int j) -> const Quad& { return grains[second[k0 + j]].velocity_radius; }, q);
-      reach = ra + q[3];
+      Lanes ra{}, rb{};
+      for (int j = 0; j < kLanes; ++j) ra[j] = radius[first[k0 + j]], rb[j] = radius[second[k0 + j]];
+      reach = ra + rb;
     }
     const unsigned touching = mask_bits(norm2(xa - xb) < reach * reach);
     n += pack_set_lanes(touching, static_cast<std::uint32_t>(k0), pair + n);
@@ -243,11 +219,10 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
           if ((separated >> (8 * j)) & 1u) history[k0 + j] = Vec3{};
     }
   }
-  const double* __restrict radius = p.radius.data();
-  const Vec3* __restrict x = p.x.data();
+  const Vec3* __restrict position = p.x.data();
   for (std::size_t k = k0; k < listed; ++k) {  // the last listed pairs, fewer than kLanes, as find_contacts
     const double reach = radius[first[k]] + radius[second[k]];
-    const bool touching = norm2(x[first[k]] - x[second[k]]) < reach * reach;
+    const bool touching = norm2(position[first[k]] - position[second[k]]) < reach * reach;
     pair[n] = static_cast<std::uint32_t>(k);
     n += touching ? 1 : 0;
     if constexpr (WithHistory) {
@@ -359,7 +334,7 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
   const double* __restrict inv_mass = p.inv_mass.data();
   Vec3* __restrict f = p.f.data();
   Vec3* __restrict t = p.t.data();
-  const GrainRecord* __restrict grains = contacts.grains.data();
+  const Vec3Quads x_quads(x, p.size()), v_quads(v, p.size()), w_quads(w, p.size());
   const std::size_t listed = nl.size();
   ContactStats local;  // kept in registers: stats may alias nothing in the loop
   std::uint32_t ka[kChunk][W], ia[kChunk][W], ib[kChunk][W];
@@ -398,23 +373,24 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
         }
         const std::uint32_t* ja = ia[b];
         const std::uint32_t* jb = ib[b];
-        transpose_records([&](int j) -> const Quad& { return grains[ja[j]].position_inv_mass; }, q);
+        transpose_records([&](int j) { return x_quads[ja[j]]; }, q);
         s.xa = {q[0], q[1], q[2]};
-        s.inv_ma = q[3];
-        transpose_records([&](int j) -> const Quad& { return grains[jb[j]].position_inv_mass; }, q);
+        transpose_records([&](int j) { return x_quads[jb[j]]; }, q);
         s.xb = {q[0], q[1], q[2]};
-        s.inv_mb = q[3];
-        transpose_records([&](int j) -> const Quad& { return grains[ja[j]].velocity_radius; }, q);
+        transpose_records([&](int j) { return v_quads[ja[j]]; }, q);
         s.va = {q[0], q[1], q[2]};
-        if constexpr (!Uniform) s.ra = q[3];
-        transpose_records([&](int j) -> const Quad& { return grains[jb[j]].velocity_radius; }, q);
+        transpose_records([&](int j) { return v_quads[jb[j]]; }, q);
         s.vb = {q[0], q[1], q[2]};
-        if constexpr (!Uniform) s.rb = q[3];
         if constexpr (kTangential) {
-          transpose_records([&](int j) -> const Quad& { return grains[ja[j]].spin; }, q);
+          transpose_records([&](int j) { return w_quads[ja[j]]; }, q);
           s.wa = {q[0], q[1], q[2]};
-          transpose_records([&](int j) -> const Quad& { return grains[jb[j]].spin; }, q);
+          transpose_records([&](int j) { return w_quads[jb[j]]; }, q);
           s.wb = {q[0], q[1], q[2]};
+        }
+        for (int j = 0; j < W; ++j) {
+          s.inv_ma[j] = inv_mass[ja[j]];
+          s.inv_mb[j] = inv_mass[jb[j]];
+          if constexpr (!Uniform) s.ra[j] = radius[ja[j]], s.rb[j] = radius[jb[j]];
         }
         continue;
       }
@@ -481,7 +457,6 @@ template <class T, class Law, class Tally = contact::NoEnergyTally>
 void contact_forces(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
                     std::size_t n_contacts, double dt, ContactStats& stats, Tally* tally = nullptr,
                     const UniformGrains* uniform = nullptr) {
-  if (std::is_same_v<T, Lanes> && contacts.grains.size() != p.size()) throw_unpacked("contact_forces");
   if (uniform) {
     const UniformGrains u = *uniform;  // a local: the kernel then knows it is there
     contact_forces_of<T, true>(law, p, nl, contacts, n_contacts, dt, stats, tally, &u);
@@ -501,7 +476,6 @@ void pair_forces(const Law& law, ParticleStore& p, NeighborList& nl, double dt, 
   }
   std::size_t n = 0;
   if constexpr (std::is_same_v<T, Lanes>) {
-    pack_grains(p, scratch);
     n = find_contacts_in_lanes<Law::has_history>(p, nl, scratch, uniform);
   } else {
     n = find_contacts<Law::has_history>(p, nl, scratch);

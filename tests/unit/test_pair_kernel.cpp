@@ -393,7 +393,7 @@ TEST(PairKernel, PartialBatchesApplyEachContactOnce) {
   }
 }
 
-// Pass 1 in lanes (find_contacts_in_lanes, on pack_grains's records) against find_contacts: the same
+// Pass 1 in lanes (find_contacts_in_lanes) against find_contacts: the same
 // contacts in the same order, the same touched flags, and the same histories zeroed where pairs
 // separate. Grains are moved between the calls by up to 0.1 d, within the list's skin, so that
 // contacts open and close.
@@ -408,7 +408,6 @@ TEST(PairKernel, PassOneInLanesFindsTheSamePairs) {
     for (int call = 0; call < 4; ++call) {
       const std::vector<Vec3> history_before = nl1.shear();
       const std::size_t n1 = find_contacts<true>(p1, nl1, s1);
-      pack_grains(p2, s2);
       const auto u = uniform_grains(p2);
       ASSERT_EQ(u.has_value(), !varied);
       const std::size_t n2 = find_contacts_in_lanes<true>(p2, nl2, s2, u ? &*u : nullptr);
@@ -430,9 +429,10 @@ TEST(PairKernel, PassOneInLanesFindsTheSamePairs) {
 }
 
 // A row of grains along x, 0.99 d apart, listed with a small skin: every listed pair touches, the last
-// listed pair among them, and the last grain of the store takes part, which the lanes' record loads
-// treat apart (they read four doubles where there are three and the next grain's first). Lanes against
-// one contact at a time, bit for bit, over several steps so that histories carry over.
+// listed pair among them, and the last grain of the store takes part, which the lanes' vector loads
+// treat apart (they read four doubles where there are three: the next grain's or history's first, which
+// the last has not). Lanes against one contact at a time, bit for bit, over several steps so that
+// histories carry over.
 TEST(PairKernel, LastGrainAndLastListedPairInLanesEqualOneByOne) {
   using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
   const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
@@ -464,24 +464,6 @@ TEST(PairKernel, LastGrainAndLastListedPairInLanesEqualOneByOne) {
       ASSERT_NE(nl2.shear().back(), Vec3{}) << "the last pair's history is written";
     }
   }
-}
-
-// The passes in lanes read the records of pack_grains; called without them they say so.
-TEST(PairKernel, LanesWithoutRecordsAreRefused) {
-  using Law = ContactLaw<HookeNormal, NoNormalDamping, NoTangential>;
-  const Law law{{1000.0}, {}, {}};
-  ParticleStore p;
-  p.add({0, 0, 0}, {}, 1.0, Family::mobile, 0);
-  p.add({0.99, 0, 0}, {}, 1.0, Family::mobile, 1);
-  NeighborList nl(0.2, false);
-  nl.build(p);
-  ContactScratch scratch;
-  ContactStats stats;
-  const std::size_t n = find_contacts<false>(p, nl, scratch);
-  EXPECT_THROW(contact_forces<Lanes>(law, p, nl, scratch, n, 1e-4, stats), std::logic_error);
-  EXPECT_THROW(find_contacts_in_lanes<false>(p, nl, scratch, nullptr), std::logic_error);
-  pack_grains(p, scratch);
-  EXPECT_NO_THROW(contact_forces<Lanes>(law, p, nl, scratch, n, 1e-4, stats));
 }
 
 }  // namespace
