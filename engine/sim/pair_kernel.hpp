@@ -61,29 +61,25 @@ inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
   return u;
 }
 
-// A Vec3 array read as Quads for transpose_records (core/lane_transpose.hpp): element i's three
-// components in one vector load, whose fourth lane holds the next element's first component and is not
-// used. The last element, which has no next one, is read from a padded copy. So a batch loads a grain's
-// position, velocity or spin with one load each and a transpose, where gathering the doubles one by one
-// took most of the passes' time, and the arrays stay as dense as they are: neighbours' state shares
-// cache lines, which a padded copy would spread (and copying it each step costs its own traffic).
-class Vec3Quads {
- public:
-  Vec3Quads(const Vec3* a, std::size_t n) : a_(a), last_index_(n == 0 ? 0 : n - 1) {
-    if (n > 0) last_ = Quad{a[n - 1].x, a[n - 1].y, a[n - 1].z, 0.0};
-  }
-  [[gnu::always_inline]] Quad operator[](std::uint32_t i) const {
-    const void* src = i < last_index_ ? static_cast<const void*>(&a_[i]) : static_cast<const void*>(&last_);
-    Quad q;
-    std::memcpy(&q, src, sizeof q);
-    return q;
-  }
+// Element i of a Vec3 array as a Quad for transpose_records (core/lane_transpose.hpp): its three
+// components in one vector load, whose fourth lane holds element i + 1's first component and is not
+// used, so element i + 1 must exist (callers take batches holding the last element apart). A batch
+// loads a grain's position, velocity or spin with one load each and a transpose, where gathering the
+// doubles one by one took most of the passes' time, and the arrays stay as dense as they are:
+// neighbours' state shares cache lines, which a padded copy would spread (and copying it each step
+// costs its own traffic: measured, bench/README.md).
+[[gnu::always_inline]] inline Quad quad_at(const Vec3* a, std::uint32_t i) {
+  Quad q;
+  std::memcpy(&q, &a[i], sizeof q);
+  return q;
+}
 
- private:
-  const Vec3* a_;
-  std::size_t last_index_;
-  Quad last_{};
-};
+// The largest of n indices.
+[[gnu::always_inline]] inline std::uint32_t largest(const std::uint32_t* index, int n) {
+  std::uint32_t top = 0;
+  for (int j = 0; j < n; ++j) top = std::max(top, index[j]);
+  return top;
+}
 
 // Scratch of a step, reused: the list index of each contact (its grains are nl.first()[k] and
 // nl.second()[k]), which listed pairs touched at the last evaluation (for the list generation
@@ -172,7 +168,7 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
 }
 
 // Pass 1 in Lanes: the pairs find_contacts finds, in list order, with the same IEEE operations per
-// pair, kLanes listed pairs at a time (positions loaded through Vec3Quads). The touching ones' indices are
+// pair, kLanes listed pairs at a time (positions loaded with quad_at). The touching ones' indices are
 // packed (core/lane_mask.hpp), and their touched bytes written at once; the histories of pairs that
 // separated (rare) are zeroed one by one. With `uniform` the reach is its diameter.
 template <bool WithHistory>
@@ -180,8 +176,9 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
                                    const UniformGrains* uniform) {
   const std::uint32_t* __restrict first = nl.first().data();
   const std::uint32_t* __restrict second = nl.second().data();
-  const Vec3Quads x(p.x.data(), p.size());
+  const Vec3* __restrict x = p.x.data();
   const double* __restrict radius = p.radius.data();
+  const std::size_t n_grains = p.size();
   Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
   const std::size_t listed = nl.size();
   out.pair.resize(listed + kLanes);  // pack_set_lanes may write kLanes past the last contact
@@ -192,12 +189,29 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   std::uint8_t* __restrict touched_before = out.touched.data();
   std::uint32_t* __restrict pair = out.pair.data();
   std::size_t n = 0;
+  // One listed pair as find_contacts takes it: the last ones (fewer than kLanes), and batches that
+  // hold the store's last grain.
+  auto one_pair = [&](std::size_t k) {
+    const double reach = radius[first[k]] + radius[second[k]];
+    const bool touching = norm2(x[first[k]] - x[second[k]]) < reach * reach;
+    pair[n] = static_cast<std::uint32_t>(k);
+    n += touching ? 1 : 0;
+    if constexpr (WithHistory) {
+      if (touched_before[k] > static_cast<std::uint8_t>(touching)) history[k] = Vec3{};
+      touched_before[k] = touching;
+    }
+  };
   std::size_t k0 = 0;
   for (; k0 + kLanes <= listed; k0 += kLanes) {
+    // Pairs are sorted by their first grain: the batch's last first grain is its largest.
+    if (std::max(first[k0 + kLanes - 1], largest(second + k0, kLanes)) + 1 >= n_grains) {
+      for (std::size_t k = k0; k < k0 + kLanes; ++k) one_pair(k);
+      continue;
+    }
     Lanes q[4];
-    transpose_records([&](int j) { return x[first[k0 + j]]; }, q);
+    transpose_records([&](int j) { return quad_at(x, first[k0 + j]); }, q);
     const Vec3T<Lanes> xa{q[0], q[1], q[2]};
-    transpose_records([&](int j) { return x[second[k0 + j]]; }, q);
+    transpose_records([&](int j) { return quad_at(x, second[k0 + j]); }, q);
     const Vec3T<Lanes> xb{q[0], q[1], q[2]};
     Lanes reach;
     if (uniform) {
@@ -219,17 +233,7 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
           if ((separated >> (8 * j)) & 1u) history[k0 + j] = Vec3{};
     }
   }
-  const Vec3* __restrict position = p.x.data();
-  for (std::size_t k = k0; k < listed; ++k) {  // the last listed pairs, fewer than kLanes, as find_contacts
-    const double reach = radius[first[k]] + radius[second[k]];
-    const bool touching = norm2(position[first[k]] - position[second[k]]) < reach * reach;
-    pair[n] = static_cast<std::uint32_t>(k);
-    n += touching ? 1 : 0;
-    if constexpr (WithHistory) {
-      if (touched_before[k] > static_cast<std::uint8_t>(touching)) history[k] = Vec3{};
-      touched_before[k] = touching;
-    }
-  }
+  for (std::size_t k = k0; k < listed; ++k) one_pair(k);
   return n;
 }
 
@@ -334,7 +338,7 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
   const double* __restrict inv_mass = p.inv_mass.data();
   Vec3* __restrict f = p.f.data();
   Vec3* __restrict t = p.t.data();
-  const Vec3Quads x_quads(x, p.size()), v_quads(v, p.size()), w_quads(w, p.size());
+  const std::size_t n_grains = p.size();
   const std::size_t listed = nl.size();
   ContactStats local;  // kept in registers: stats may alias nothing in the loop
   std::uint32_t ka[kChunk][W], ia[kChunk][W], ib[kChunk][W];
@@ -356,6 +360,9 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
           ia[b][j] = first[k];
           ib[b][j] = second[k];
         }
+        // A batch with the store's last grain takes the lane-by-lane path below (quad_at).
+        // (Contacts are in list order, sorted by their first grain: the last lane's is the largest.)
+        if (std::max(ia[b][W - 1], largest(ib[b], W)) + 1 < n_grains) {
         Lanes q[4];
         if constexpr (Law::has_history) {
           // A history and the next one's first component in one load, when there is a next one (the
@@ -373,18 +380,18 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
         }
         const std::uint32_t* ja = ia[b];
         const std::uint32_t* jb = ib[b];
-        transpose_records([&](int j) { return x_quads[ja[j]]; }, q);
+        transpose_records([&](int j) { return quad_at(x, ja[j]); }, q);
         s.xa = {q[0], q[1], q[2]};
-        transpose_records([&](int j) { return x_quads[jb[j]]; }, q);
+        transpose_records([&](int j) { return quad_at(x, jb[j]); }, q);
         s.xb = {q[0], q[1], q[2]};
-        transpose_records([&](int j) { return v_quads[ja[j]]; }, q);
+        transpose_records([&](int j) { return quad_at(v, ja[j]); }, q);
         s.va = {q[0], q[1], q[2]};
-        transpose_records([&](int j) { return v_quads[jb[j]]; }, q);
+        transpose_records([&](int j) { return quad_at(v, jb[j]); }, q);
         s.vb = {q[0], q[1], q[2]};
         if constexpr (kTangential) {
-          transpose_records([&](int j) { return w_quads[ja[j]]; }, q);
+          transpose_records([&](int j) { return quad_at(w, ja[j]); }, q);
           s.wa = {q[0], q[1], q[2]};
-          transpose_records([&](int j) { return w_quads[jb[j]]; }, q);
+          transpose_records([&](int j) { return quad_at(w, jb[j]); }, q);
           s.wb = {q[0], q[1], q[2]};
         }
         for (int j = 0; j < W; ++j) {
@@ -393,6 +400,7 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
           if constexpr (!Uniform) s.ra[j] = radius[ja[j]], s.rb[j] = radius[jb[j]];
         }
         continue;
+        }
       }
       for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
         const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
