@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "core/lanes.hpp"
 
@@ -43,6 +44,17 @@ struct SingleLanes {
   friend SingleMask operator>(SingleLanes a, SingleLanes b) { return {a.v > b.v}; }
   friend SingleMask operator<(SingleLanes a, SingleLanes b) { return {a.v < b.v}; }
 };
+
+// Two Lanes of doubles rounded to floats (as static_cast<float> rounds) and joined: lo in lanes
+// [0, kLanes), hi in [kLanes, 2 kLanes).
+[[gnu::always_inline]] inline SingleLanes rounded(Lanes lo, Lanes hi) {
+  using Half = float __attribute__((vector_size(4 * kLanes)));
+  const Half a = __builtin_convertvector(lo, Half), b = __builtin_convertvector(hi, Half);
+  SingleLanes r;
+  std::memcpy(&r.v, &a, sizeof a);
+  std::memcpy(reinterpret_cast<char*>(&r.v) + sizeof a, &b, sizeof b);
+  return r;
+}
 
 [[gnu::always_inline]] inline SingleLanes sqrt_of(SingleLanes x) {
   SingleLanes r;  // lane by lane: packed square roots with -fno-math-errno

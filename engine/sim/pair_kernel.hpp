@@ -1,8 +1,10 @@
 // Grain-grain contact forces of one ContactLaw composition, in two passes over the Verlet list:
-//   1. find the pairs in contact, and end the tangential history of pairs that separated;
+//   1. find the pairs in contact, and end the tangential history of pairs that separated (in the step
+//      loop kLanes listed pairs at a time: find_contacts_in_lanes);
 //   2. evaluate the contacts in batches (T = Lanes: kLanes contacts per batch, core/lanes.hpp): gather
-//      both grains' state into lanes, run the law once for the batch, then scatter forces, torques and
-//      histories lane by lane in list order.
+//      both grains' state into lanes (each Vec3 with one vector load, transposed in registers:
+//      quad_at, core/lane_transpose.hpp), run the law once for the batch, then scatter forces, torques
+//      and histories lane by lane in list order.
 // Forces are summed in list order and every lane computes with the same IEEE operations as a single
 // contact, so T = double (one contact at a time) gives the same bits; tests check it.
 #pragma once
@@ -402,6 +404,50 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
         continue;
         }
       }
+      if constexpr (std::is_same_v<T, SingleLanes>) {
+        for (int j = 0; j < W; ++j) {
+          const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
+          const std::uint32_t k = contacts.pair[c];
+          ka[b][j] = k;
+          ia[b][j] = first[k];
+          ib[b][j] = second[k];
+        }
+        if (std::max(ia[b][W - 1], largest(ib[b], W)) + 1 < n_grains) {
+          // Each half of the float lanes from a transpose in double lanes, then rounded; positions as
+          // b's relative to a's, taken in double.
+          auto load = [&](const Vec3* a, const std::uint32_t* index, Lanes out[2][4]) __attribute__((always_inline)) {
+            transpose_records([&](int j) { return quad_at(a, index[j]); }, out[0]);
+            transpose_records([&](int j) { return quad_at(a, index[kLanes + j]); }, out[1]);
+          };
+          auto set = [](Vec3T<T>& out, const Lanes in[2][4]) __attribute__((always_inline)) {
+            out = {rounded(in[0][0], in[1][0]), rounded(in[0][1], in[1][1]), rounded(in[0][2], in[1][2])};
+          };
+          Lanes qa[2][4], qb[2][4];
+          load(x, ia[b], qa);
+          load(x, ib[b], qb);
+          for (int h = 0; h < 2; ++h)
+            for (int c = 0; c < 3; ++c) qb[h][c] = qb[h][c] - qa[h][c];
+          s.xa = {};
+          set(s.xb, qb);
+          load(v, ia[b], qa);
+          set(s.va, qa);
+          load(v, ib[b], qb);
+          set(s.vb, qb);
+          if constexpr (kTangential) {
+            load(w, ia[b], qa);
+            set(s.wa, qa);
+            load(w, ib[b], qb);
+            set(s.wb, qb);
+          }
+          for (int j = 0; j < W; ++j) {
+            lanes::set(s.inv_ma, j, inv_mass[ia[b][j]]);
+            lanes::set(s.inv_mb, j, inv_mass[ib[b][j]]);
+            if constexpr (!Uniform) lanes::set(s.ra, j, radius[ia[b][j]]), lanes::set(s.rb, j, radius[ib[b][j]]);
+            if constexpr (Law::has_history) lanes::set(s.shear, j, history[ka[b][j]]);
+          }
+          continue;
+        }
+      }
       for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
         const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
         const std::uint32_t k = contacts.pair[c], i = first[k], m = second[k];
@@ -483,7 +529,7 @@ void pair_forces(const Law& law, ParticleStore& p, NeighborList& nl, double dt, 
     if (u) uniform = &*u;
   }
   std::size_t n = 0;
-  if constexpr (std::is_same_v<T, Lanes>) {
+  if constexpr (!std::is_same_v<T, double>) {  // pass 1 is in double whatever the law's lanes
     n = find_contacts_in_lanes<Law::has_history>(p, nl, scratch, uniform);
   } else {
     n = find_contacts<Law::has_history>(p, nl, scratch);
