@@ -30,25 +30,23 @@ shear3d_add_test(test_hertz_collision physics SOURCES physics/test_hertz_collisi
 shear3d_add_test(test_restitution physics SOURCES physics/test_restitution.cpp)
 shear3d_add_test(test_sliding_friction physics SOURCES physics/test_sliding_friction.cpp)
 shear3d_add_test(test_tangential_spring unit SOURCES unit/test_tangential_spring.cpp)
-# The batched kernel as the engine builds it, and the 2- and 4-lane kernels that builds for older CPUs
-# run (instantiated here at that instruction set, in a binary linked with this build's library).
-# Under the sanitizers its cases run in one process, which builds the driven pack they share once (34 s
-# there) instead of once a case.
-shear3d_add_test(test_pair_kernel unit WHOLE_UNDER_SANITIZERS COST 100 SOURCES unit/test_pair_kernel.cpp)
-target_compile_options(test_pair_kernel PRIVATE ${SHEAR3D_SIMD_FLAGS})
-shear3d_add_test(test_pair_kernel_sse2 unit SOURCES unit/test_pair_kernel.cpp)
-if(SHEAR3D_SIMD_RESOLVED STREQUAL "avx512")
-  shear3d_add_test(test_pair_kernel_avx2 unit SOURCES unit/test_pair_kernel.cpp)
-  target_compile_options(test_pair_kernel_avx2 PRIVATE ${SHEAR3D_SIMD_FLAGS_avx2})
-endif()
-# The record and mask moves of the passes in lanes, for each instruction set as above.
-shear3d_add_test(test_lane_records unit SOURCES unit/test_lane_records.cpp)
-target_compile_options(test_lane_records PRIVATE ${SHEAR3D_SIMD_FLAGS})
-shear3d_add_test(test_lane_records_sse2 unit SOURCES unit/test_lane_records.cpp)
-if(SHEAR3D_SIMD_RESOLVED STREQUAL "avx512")
-  shear3d_add_test(test_lane_records_avx2 unit SOURCES unit/test_lane_records.cpp)
-  target_compile_options(test_lane_records_avx2 PRIVATE ${SHEAR3D_SIMD_FLAGS_avx2})
-endif()
+# shear3d_add_simd_tests(NAME SOURCE [ARGS...]): NAME at this build's instruction set, and NAME_sse2 and
+# (on an avx512 build) NAME_avx2 at the narrower ones that builds for older CPUs run: the same source,
+# instantiated at that instruction set in a binary linked with this build's library. ARGS go to NAME.
+function(shear3d_add_simd_tests name source)
+  shear3d_add_test(${name} unit ${ARGN} SOURCES ${source})
+  target_compile_options(${name} PRIVATE ${SHEAR3D_SIMD_FLAGS})
+  shear3d_add_test(${name}_sse2 unit SOURCES ${source})
+  if(SHEAR3D_SIMD_RESOLVED STREQUAL "avx512")
+    shear3d_add_test(${name}_avx2 unit SOURCES ${source})
+    target_compile_options(${name}_avx2 PRIVATE ${SHEAR3D_SIMD_FLAGS_avx2})
+  endif()
+endfunction()
+# The batched kernel. Under the sanitizers its cases run in one process, which builds the driven pack
+# they share once (34 s there) instead of once a case.
+shear3d_add_simd_tests(test_pair_kernel unit/test_pair_kernel.cpp WHOLE_UNDER_SANITIZERS COST 100)
+# The record and mask moves of the passes in lanes.
+shear3d_add_simd_tests(test_lane_records unit/test_lane_records.cpp)
 shear3d_add_test(test_neighbor_list unit SOURCES unit/test_neighbor_list.cpp)
 shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp)
 

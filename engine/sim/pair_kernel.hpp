@@ -354,14 +354,16 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
       const std::size_t c0 = chunk0 + static_cast<std::size_t>(b) * W;
       const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
       PairState<T>& s = state[b];
-      if constexpr (std::is_same_v<T, Lanes>) {
-        for (int j = 0; j < W; ++j) {
+      if constexpr (!std::is_same_v<T, double>) {  // the batch's list indices and grains
+        for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
           const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
           const std::uint32_t k = contacts.pair[c];
           ka[b][j] = k;
           ia[b][j] = first[k];
           ib[b][j] = second[k];
         }
+      }
+      if constexpr (std::is_same_v<T, Lanes>) {
         // A batch with the store's last grain takes the lane-by-lane path below (quad_at).
         // (Contacts are in list order, sorted by their first grain: the last lane's is the largest.)
         if (std::max(ia[b][W - 1], largest(ib[b], W)) + 1 < n_grains) {
@@ -405,13 +407,6 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
         }
       }
       if constexpr (std::is_same_v<T, SingleLanes>) {
-        for (int j = 0; j < W; ++j) {
-          const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
-          const std::uint32_t k = contacts.pair[c];
-          ka[b][j] = k;
-          ia[b][j] = first[k];
-          ib[b][j] = second[k];
-        }
         if (std::max(ia[b][W - 1], largest(ib[b], W)) + 1 < n_grains) {
           // Each half of the float lanes from a transpose in double lanes, then rounded; positions as
           // b's relative to a's, taken in double.
