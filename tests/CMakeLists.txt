@@ -156,7 +156,8 @@ add_dependencies(test_fuzz_cli shear3d)
 # application, not the tests that call the binary).
 # Left out to keep CI under 30 minutes (each is minutes under the sanitizers; make test runs them all): the
 # fuzz tests (the same outcomes under ASan + UBSan were checked when they were written), the pair kernel's
-# other instruction sets (the same source as test_pair_kernel), and the random bottom's long runs.
+# and the lane records' other instruction sets (the same sources as test_pair_kernel and
+# test_lane_records), and the random bottom's long runs.
 get_property(sanitizer_tests GLOBAL PROPERTY SHEAR3D_SANITIZER_TESTS)
 list(REMOVE_ITEM sanitizer_tests test_figure_settings test_fuzz_cli test_fuzz_specs test_fuzz_lammps test_fuzz_checkpoint
                                  test_pair_kernel_sse2 test_pair_kernel_avx2 test_lane_records_sse2 test_lane_records_avx2 test_random_bottom)

@@ -14,6 +14,7 @@
 #endif
 
 namespace dem {
+inline namespace SHEAR3D_LANES_NAMESPACE {  // core/lanes.hpp
 
 // Bit j set where lane j of m is true.
 [[gnu::always_inline]] inline unsigned mask_bits(LaneMask m) {
@@ -71,4 +72,5 @@ inline constexpr MaskTables kMaskTables = make_mask_tables();
 // Byte j is 1 where bit j of `bits` is set, 0 elsewhere (kLanes bytes; the rest are 0).
 [[gnu::always_inline]] inline std::uint64_t spread_to_bytes(unsigned bits) { return detail::kMaskTables.bytes[bits]; }
 
+}  // namespace SHEAR3D_LANES_NAMESPACE
 }  // namespace dem

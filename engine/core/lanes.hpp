@@ -17,11 +17,18 @@ namespace dem {
 
 #if defined(__AVX512F__)
 inline constexpr int kLanes = 8;  // one 512-bit register
+#define SHEAR3D_LANES_NAMESPACE lanes8
 #elif defined(__AVX2__)
 inline constexpr int kLanes = 4;  // one 256-bit register
+#define SHEAR3D_LANES_NAMESPACE lanes4
 #else
 inline constexpr int kLanes = 2;  // one SSE2 register
+#define SHEAR3D_LANES_NAMESPACE lanes2
 #endif
+// Code whose names do not show the width (no Lanes in its signature) but whose body depends on it is
+// declared in `inline namespace SHEAR3D_LANES_NAMESPACE`, so that a binary built from objects of two
+// widths (the tests at narrower instruction sets link this build's library) holds one definition of
+// each per width, not two bodies under one name.
 using Lanes = double __attribute__((vector_size(8 * kLanes)));
 using LaneMask = std::int64_t __attribute__((vector_size(8 * kLanes)));  // all bits set where true
 

@@ -13,8 +13,6 @@
 #include <cstdint>
 #include <cstring>
 #include <optional>
-#include <stdexcept>
-#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -173,6 +171,7 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
 // pair, kLanes listed pairs at a time (positions loaded with quad_at). The touching ones' indices are
 // packed (core/lane_mask.hpp), and their touched bytes written at once; the histories of pairs that
 // separated (rare) are zeroed one by one. With `uniform` the reach is its diameter.
+inline namespace SHEAR3D_LANES_NAMESPACE {  // its body depends on kLanes, its name does not (core/lanes.hpp)
 template <bool WithHistory>
 std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, ContactScratch& out,
                                    const UniformGrains* uniform) {
@@ -183,7 +182,8 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   const std::size_t n_grains = p.size();
   Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
   const std::size_t listed = nl.size();
-  out.pair.resize(listed + kLanes);  // pack_set_lanes may write kLanes past the last contact
+  // pack_set_lanes writes kLanes values from pair + n, and n <= k0: they end within the list's size.
+  out.pair.resize(listed);
   if (WithHistory && (out.touched_of != nl.generation() || out.touched.size() != listed)) {
     out.touched.assign(listed, 1);  // a new list: any pair may hold a history
     out.touched_of = nl.generation();
@@ -238,6 +238,7 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   for (std::size_t k = k0; k < listed; ++k) one_pair(k);
   return n;
 }
+}  // namespace SHEAR3D_LANES_NAMESPACE
 
 // Both grains' state of a contact (of W contacts in lanes), as pass 2 gathers it.
 template <class T>

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "contact/contact_law.hpp"
@@ -395,8 +396,9 @@ TEST(PairKernel, PartialBatchesApplyEachContactOnce) {
 
 // Pass 1 in lanes (find_contacts_in_lanes) against find_contacts: the same
 // contacts in the same order, the same touched flags, and the same histories zeroed where pairs
-// separate. Grains are moved between the calls by up to 0.1 d, within the list's skin, so that
-// contacts open and close.
+// separate. Grains are moved between the calls by up to 0.05 d a component, so that contacts open and
+// close (after a few calls further than the list's skin allows; both passes read the same list, so the
+// comparison holds).
 TEST(PairKernel, PassOneInLanesFindsTheSamePairs) {
   const Simulation& sim = driven_pack();
   for (const bool varied : {false, true}) {
@@ -428,40 +430,56 @@ TEST(PairKernel, PassOneInLanesFindsTheSamePairs) {
   }
 }
 
-// A row of grains along x, 0.99 d apart, listed with a small skin: every listed pair touches, the last
-// listed pair among them, and the last grain of the store takes part, which the lanes' vector loads
-// treat apart (they read four doubles where there are three: the next grain's or history's first, which
-// the last has not). Lanes against one contact at a time, bit for bit, over several steps so that
-// histories carry over.
+// Rows of grains along x, 0.99 d apart, listed with a small skin: every listed pair touches. The lanes'
+// vector loads read four doubles where there are three (the next grain's or history's first), so the
+// store's last grain and the list's last pair are taken apart, each in its own layout:
+//   row      the last grain is in the last pair (as second: a serial list puts the lower index first);
+//   isolated a grain far away ends the store, so the last pair's batch is loaded in vectors but its
+//            last history is not (the batch's own fallback);
+//   flipped  the pairs listed with the higher index first (as a run shared among processes lists
+//            pairs with ghosts), so the last grain is a first grain.
+// Lanes against one contact at a time, bit for bit, over several steps so that histories carry over.
 TEST(PairKernel, LastGrainAndLastListedPairInLanesEqualOneByOne) {
   using Law = ContactLaw<HertzNormal, ViscousNormalDamping, CoulombSpring<false>>;
   const Law law{{kParams.k_n}, {kParams.gamma_n}, {kParams.k_t, 0.0, kParams.mu}};
-  for (int grains = 2; grains <= 3 * kLanes + 1; ++grains) {
-    ParticleStore p;
-    for (int k = 0; k < grains; ++k)
-      p.add({0.99 * k, 0.0, 0.0}, {0.0, 0.01 * (k % 3), -0.02 * (k % 2)}, 1.0, Family::mobile, static_cast<std::uint32_t>(k));
-    for (int k = 0; k < grains; ++k) p.w[static_cast<std::size_t>(k)] = {0.1 * k, -0.05, 0.02 * k};
-    ParticleStore p1 = p, p2 = p;
-    NeighborList nl1(0.2, true), nl2(0.2, true);
-    nl1.build(p1);
-    nl2.build(p2);
-    ASSERT_EQ(nl1.size(), static_cast<std::size_t>(grains - 1));
-    ContactScratch s1, s2;
-    for (int step = 0; step < 3; ++step) {
-      for (auto* q : {&p1, &p2})
-        for (std::size_t i = 0; i < q->size(); ++i) q->f[i] = q->t[i] = Vec3{};
-      ContactStats c1, c2;
-      pair_forces<double>(law, p1, nl1, 1e-4, c1, s1);
-      pair_forces<Lanes>(law, p2, nl2, 1e-4, c2, s2);
-      ASSERT_EQ(c1.contacts, grains - 1);
-      ASSERT_EQ(c2.contacts, grains - 1);
-      for (std::size_t i = 0; i < p1.size(); ++i) {
-        ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << grains << " grains, force on " << i;
-        ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << grains << " grains, torque on " << i;
+  enum class Layout { row, isolated, flipped };
+  for (const Layout layout : {Layout::row, Layout::isolated, Layout::flipped}) {
+    for (int grains = 2; grains <= 3 * kLanes + 1; ++grains) {
+      ParticleStore p;
+      for (int k = 0; k < grains; ++k)
+        p.add({0.99 * k, 0.0, 0.0}, {0.0, 0.01 * (k % 3), -0.02 * (k % 2)}, 1.0, Family::mobile, static_cast<std::uint32_t>(k));
+      if (layout == Layout::isolated) p.add({0.0, 50.0, 0.0}, {}, 1.0, Family::mobile, static_cast<std::uint32_t>(grains));
+      for (std::size_t k = 0; k < p.size(); ++k) p.w[k] = {0.1 * static_cast<double>(k), -0.05, 0.02 * static_cast<double>(k)};
+      NeighborList built(0.2, true);
+      built.build(p);
+      NeighborListState state = built.state();
+      ASSERT_EQ(state.first.size(), static_cast<std::size_t>(grains - 1));
+      if (layout == Layout::flipped) {  // (i, i + 1) listed as (i + 1, i): already sorted by the first grain
+        std::swap(state.first, state.second);
+        ASSERT_EQ(state.first.back(), static_cast<std::uint32_t>(grains - 1));
       }
-      for (std::size_t k = 0; k < nl1.size(); ++k)
-        ASSERT_TRUE(same_bits(nl1.shear()[k], nl2.shear()[k])) << grains << " grains, history " << k;
-      ASSERT_NE(nl2.shear().back(), Vec3{}) << "the last pair's history is written";
+      ParticleStore p1 = p, p2 = p;
+      NeighborList nl1(0.2, true), nl2(0.2, true);
+      nl1.restore(state);
+      nl2.restore(state);
+      ContactScratch s1, s2;
+      const std::string where = "layout " + std::to_string(static_cast<int>(layout)) + ", " + std::to_string(grains) + " grains";
+      for (int step = 0; step < 3; ++step) {
+        for (auto* q : {&p1, &p2})
+          for (std::size_t i = 0; i < q->size(); ++i) q->f[i] = q->t[i] = Vec3{};
+        ContactStats c1, c2;
+        pair_forces<double>(law, p1, nl1, 1e-4, c1, s1);
+        pair_forces<Lanes>(law, p2, nl2, 1e-4, c2, s2);
+        ASSERT_EQ(c1.contacts, grains - 1) << where;
+        ASSERT_EQ(c2.contacts, grains - 1) << where;
+        for (std::size_t i = 0; i < p1.size(); ++i) {
+          ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << where << ", force on " << i;
+          ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << where << ", torque on " << i;
+        }
+        for (std::size_t k = 0; k < nl1.size(); ++k)
+          ASSERT_TRUE(same_bits(nl1.shear()[k], nl2.shear()[k])) << where << ", history " << k;
+        ASSERT_NE(nl2.shear().back(), Vec3{}) << where << ": the last pair's history is written";
+      }
     }
   }
 }
