@@ -48,6 +48,7 @@ shear3d_add_simd_tests(test_pair_kernel unit/test_pair_kernel.cpp WHOLE_UNDER_SA
 # The record and mask moves of the passes in lanes.
 shear3d_add_simd_tests(test_lane_records unit/test_lane_records.cpp)
 shear3d_add_test(test_neighbor_list unit SOURCES unit/test_neighbor_list.cpp)
+shear3d_add_test(test_velocity_verlet unit SOURCES unit/test_velocity_verlet.cpp)
 shear3d_add_test(test_granular_gas physics SOURCES physics/test_granular_gas.cpp)
 
 # The I/O layer, one concept a file (file primitives; run files; their raw layout; checkpoints; H5MD snapshots).

@@ -4,6 +4,9 @@
 #include <atomic>
 #include <stdexcept>
 
+#include "core/flat_lanes.hpp"
+#include "core/lane_mask.hpp"
+
 namespace dem {
 
 namespace {
@@ -115,7 +118,22 @@ bool NeighborList::needs_rebuild(const ParticleStore& p) const {
     if (p.family[i] == Family::frozen_rotating && norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
   // Written so that a NaN displacement asks for a rebuild too: the rebuild's containment check then
   // stops the run at this step (a NaN position touches nothing and would otherwise go unnoticed).
-  for (std::size_t i = p.n_frozen; i < p.size(); ++i)
+  // kLanes grains at a time as flat doubles (core/flat_lanes.hpp), each squared distance in norm2's
+  // order, so the verdict is the one-grain form's.
+  const double* __restrict x = components_of(p.x.data());
+  const double* __restrict x0 = components_of(x_at_build_.data());
+  const Lanes limit = broadcast(limit2);
+  std::size_t i = p.n_frozen;
+  for (; i + kLanes <= p.size(); i += kLanes) {
+    Lanes d[3], c[3];
+    for (int part = 0; part < 3; ++part) {
+      const std::size_t at = 3 * i + static_cast<std::size_t>(part * kLanes);
+      d[part] = load_lanes(x + at) - load_lanes(x0 + at);
+    }
+    by_component(d, c);
+    if (mask_bits(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] <= limit) != (1u << kLanes) - 1u) return true;
+  }
+  for (; i < p.size(); ++i)
     if (!(norm2(p.x[i] - x_at_build_[i]) <= limit2)) return true;
   return false;
 }

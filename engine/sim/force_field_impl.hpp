@@ -9,6 +9,7 @@
 
 #include "contact/contact_law.hpp"
 #include "sim/force_field.hpp"
+#include "sim/force_reset.hpp"
 #include "sim/pair_kernel.hpp"
 #include "sim/wall_kernel.hpp"
 
@@ -39,12 +40,7 @@ class ForceFieldImpl final : public ForceField {
   void compute(ParticleStore& p, NeighborList& nl, double dt, ContactStats& stats,
                contact::ContactEnergy* energy) const override {
     const std::size_t n = p.size();
-    // Forces start from gravity on the mobile grains (the same pass that clears them), from zero elsewhere.
-    const bool weighed = norm2(gravity_) > 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      p.f[i] = weighed && i >= p.n_frozen ? p.mass[i] * gravity_ : Vec3{};
-      p.t[i] = Vec3{};
-    }
+    reset_forces(p, gravity_, norm2(gravity_) > 0.0);
     if (energy) pair_forces<double>(pair_law_, p, nl, dt, stats, scratch_, energy);
     else if (single_) pair_forces<SingleLanes>(pair_law_, p, nl, dt, stats, scratch_);
     else pair_forces<Lanes>(pair_law_, p, nl, dt, stats, scratch_);

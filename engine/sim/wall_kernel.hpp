@@ -75,14 +75,16 @@ void wall_forces_of(const Law& law, ParticleStore& p, const Wall& wall, int slot
   static_assert(!Tally::active || std::is_same_v<T, double>, "energy tallies are one contact at a time");
   constexpr int W = lanes::count<T>;
   Vec3* history = Law::has_history ? p.wall_shear[static_cast<std::size_t>(slot)].data() : nullptr;
-  touching.clear();
+  if (touching.size() < candidates.size()) touching.resize(candidates.size());  // the first n_touching are this step's
+  std::size_t n_touching = 0;
   for (const std::uint32_t i : candidates) {
-    WallTouch c{i, {}, 0.0};
-    if (wall.touches(p.x[i], p.radius[i], c.n, c.overlap)) touching.push_back(c);
+    WallTouch& c = touching[n_touching];
+    c.i = i;
+    if (wall.touches(p.x[i], p.radius[i], c.n, c.overlap)) ++n_touching;
     else if constexpr (Law::has_history) history[i] = Vec3{};
   }
-  for (std::size_t c0 = 0; c0 < touching.size(); c0 += W) {
-    const int live = static_cast<int>(std::min<std::size_t>(W, touching.size() - c0));
+  for (std::size_t c0 = 0; c0 < n_touching; c0 += W) {
+    const int live = static_cast<int>(std::min<std::size_t>(W, n_touching - c0));
     std::uint32_t grain[W];
     WallState<T> s;
     for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact

@@ -1,6 +1,7 @@
-// The moves the passes in lanes make (core/lane_transpose.hpp, core/lane_mask.hpp), against what they
-// promise lane by lane: records transposed into lanes, masks as bits, the true lanes' indices packed in
-// order, the bits spread to bytes. Exhaustive over the masks of kLanes lanes; built for each
+// The moves the passes in lanes make (core/lane_transpose.hpp, core/lane_mask.hpp, core/flat_lanes.hpp),
+// against what they promise lane by lane: records transposed into lanes, masks as bits, the true lanes'
+// indices packed in order, the bits spread to bytes, a number per grain spread over its components and
+// the components taken back by grain (and the force reset built on them). Exhaustive over the masks of kLanes lanes; built for each
 // instruction set like test_pair_kernel, since each has its own code.
 #include <gtest/gtest.h>
 
@@ -8,8 +9,10 @@
 #include <cstring>
 #include <vector>
 
+#include "core/flat_lanes.hpp"
 #include "core/lane_mask.hpp"
 #include "core/lane_transpose.hpp"
+#include "sim/force_reset.hpp"
 
 namespace dem {
 namespace {
@@ -50,6 +53,46 @@ TEST(LaneRecords, MasksBecomeBitsPackedIndicesAndBytes) {
     const std::uint64_t bytes = spread_to_bytes(bits);
     for (int j = 0; j < 8; ++j) ASSERT_EQ((bytes >> (8 * j)) & 0xffu, j < kLanes ? (bits >> j) & 1u : 0u) << "mask " << bits;
   }
+}
+
+TEST(LaneRecords, PartsOfFlatComponentsBelongToTheirGrains) {
+  // kLanes grains' Vec3s, component c of grain k = 10 k + c, read as their doubles.
+  std::vector<Vec3> grains(kLanes);
+  for (int k = 0; k < kLanes; ++k) grains[static_cast<std::size_t>(k)] = {10.0 * k, 10.0 * k + 1, 10.0 * k + 2};
+  const double* flat = components_of(grains.data());
+  Lanes part[3], per_grain{};
+  for (int c = 0; c < 3; ++c) part[c] = load_lanes(flat + c * kLanes);
+  for (int k = 0; k < kLanes; ++k) per_grain[k] = 10.0 * k;
+  const Lanes spread[3] = {spread_to_part<0>(per_grain), spread_to_part<1>(per_grain), spread_to_part<2>(per_grain)};
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < kLanes; ++k) {
+      const int element = c * kLanes + k;  // the flat double this lane holds
+      EXPECT_EQ(part[c][k], 10.0 * (element / 3) + element % 3);
+      EXPECT_EQ(spread[c][k], 10.0 * (element / 3)) << "part " << c << ", lane " << k << ": its grain's number";
+    }
+  Lanes by[3];
+  by_component(part, by);
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < kLanes; ++k) EXPECT_EQ(by[c][k], 10.0 * k + c) << "component " << c << " of grain " << k;
+}
+
+TEST(LaneRecords, ForceResetWeighsFromTheFirstMobileGrainOnAsOneByOne) {
+  for (std::size_t n_frozen : {0u, 1u, 3u, 9u})
+    for (std::size_t n = n_frozen; n <= n_frozen + 2 * kLanes + 1; ++n)
+      for (bool weighed : {true, false}) {
+        ParticleStore p;
+        for (std::size_t i = 0; i < n; ++i)
+          p.add({}, {}, 0.9 + 0.013 * static_cast<double>(i), i < n_frozen ? Family::frozen_static : Family::mobile,
+                static_cast<std::uint32_t>(i));
+        for (std::size_t i = 0; i < n; ++i) p.f[i] = p.t[i] = {1, 2, 3};  // last step's
+        const Vec3 g{0.3, -0.7, -1.0 / 3.0};
+        reset_forces(p, g, weighed);
+        for (std::size_t i = 0; i < n; ++i) {
+          const Vec3 expected = weighed && i >= n_frozen ? p.mass[i] * g : Vec3{};
+          EXPECT_EQ(std::memcmp(&p.f[i], &expected, sizeof(Vec3)), 0) << "grain " << i << " of " << n << ", n_frozen " << n_frozen;
+          EXPECT_EQ(p.t[i], Vec3{});
+        }
+      }
 }
 
 }  // namespace

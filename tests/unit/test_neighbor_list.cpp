@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <set>
 #include <utility>
 
@@ -71,6 +72,28 @@ TEST(NeighborList, RebuildTriggersAtHalfTheSkin) {
   EXPECT_FALSE(nl.needs_rebuild(p));
   p.x[7].x += 0.002;
   EXPECT_TRUE(nl.needs_rebuild(p));
+}
+
+TEST(NeighborList, RebuildCheckSeesEachGrainAsOneByOne) {
+  // The check runs kLanes grains at a time: a grain anywhere, block or tail, past the limit (or NaN)
+  // asks for a rebuild, and one just within it does not.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t n : {3u, 20u, 37u}) {
+    ParticleStore p = random_grains(n, n, 2, 4.0);
+    NeighborList nl(0.2, false);
+    nl.build(p);
+    const double limit2 = 0.25 * 0.2 * 0.2;
+    for (std::size_t i = 2; i < n; ++i)
+      for (int axis = 0; axis < 3; ++axis)
+        for (double step : {0.099, 0.1001, nan}) {
+          ParticleStore moved = p;
+          Vec3 d{};
+          (axis == 0 ? d.x : axis == 1 ? d.y : d.z) = step;
+          moved.x[i] += d;
+          const bool expected = !(norm2(moved.x[i] - p.x[i]) <= limit2);
+          EXPECT_EQ(nl.needs_rebuild(moved), expected) << "grain " << i << " of " << n << ", axis " << axis << ", step " << step;
+        }
+  }
 }
 
 TEST(NeighborList, FrictionlessListStoresNoHistory) {
