@@ -15,8 +15,10 @@ namespace dem {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_standard_layout_v<Vec3>, "a Vec3 array is its doubles");
 
-[[gnu::always_inline]] inline double* components_of(Vec3* a) { return &a->x; }
-[[gnu::always_inline]] inline const double* components_of(const Vec3* a) { return &a->x; }
+// A Vec3 and its first double are pointer-interconvertible (standard layout), and an empty array's
+// null stays null.
+[[gnu::always_inline]] inline double* components_of(Vec3* a) { return reinterpret_cast<double*>(a); }
+[[gnu::always_inline]] inline const double* components_of(const Vec3* a) { return reinterpret_cast<const double*>(a); }
 
 [[gnu::always_inline]] inline Lanes load_lanes(const double* at) {
   Lanes v;

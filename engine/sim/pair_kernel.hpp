@@ -39,6 +39,11 @@ struct UniformGrains {
   bool unit_diameter;   // diameter == 1
   double m_eff_mobile;  // 1 / (inv_mass + inv_mass)
   double m_eff_frozen;  // 1 / (inv_mass + 0)
+  // Whether the frozen grains are exactly those below index n_frozen (a store without ghosts, as in a
+  // serial run): the lanes then take a grain's inverse mass (inv_mass or 0) from its index instead of
+  // loading it.
+  bool frozen_by_index;
+  std::uint32_t n_frozen;
 };
 
 // The grains' UniformGrains (ghosts included), or none if their radii or mobile masses differ.
@@ -54,6 +59,9 @@ inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
     else if (p.inv_mass[i] != u.inv_mass || p.mass[i] != u.mass) return std::nullopt;
   }
   if (!any_mobile) return std::nullopt;
+  u.frozen_by_index = p.n_ghost == 0;
+  for (std::size_t i = 0; i < p.size() && u.frozen_by_index; ++i) u.frozen_by_index = (p.inv_mass[i] == 0.0) == (i < p.n_frozen);
+  u.n_frozen = static_cast<std::uint32_t>(p.n_frozen);
   u.diameter = u.radius + u.radius;
   u.unit_diameter = u.diameter == 1.0;
   u.m_eff_mobile = 1.0 / (u.inv_mass + u.inv_mass);
@@ -129,6 +137,21 @@ template <class T>
   return {get(v.x, j), get(v.y, j), get(v.z, j)};
 }
 }  // namespace lanes
+
+// Whether some lane's ratio is not within `largest` (as ContactStats::note asks: NaN is not within, and
+// nothing is within a NaN).
+template <class T>
+[[gnu::always_inline]] inline bool any_exceeds(const T& ratio, double largest) {
+  if constexpr (std::is_same_v<T, double>) {
+    return !(ratio <= largest);
+  } else if constexpr (std::is_same_v<T, Lanes>) {
+    return mask_bits(~(ratio <= broadcast(largest))) != 0;
+  } else {
+    for (int j = 0; j < lanes::count<T>; ++j)
+      if (!(static_cast<double>(ratio[j]) <= largest)) return true;
+    return false;
+  }
+}
 
 // Pass 1: the pairs of `nl` in contact, in list order.
 template <bool WithHistory>
@@ -239,6 +262,16 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   return n;
 }
 }  // namespace SHEAR3D_LANES_NAMESPACE
+
+// The inverse masses of kLanes grains from their indices, with u.frozen_by_index: u.inv_mass, or 0
+// below u.n_frozen (the values the store holds, without loading them).
+[[gnu::always_inline]] inline Lanes inverse_masses_by_index(const std::uint32_t* index, const UniformGrains& u) {
+  using LaneIndex = std::uint32_t __attribute__((vector_size(4 * kLanes)));
+  LaneIndex i;
+  std::memcpy(&i, index, sizeof i);
+  const LaneMask mobile = __builtin_convertvector(i >= u.n_frozen, LaneMask);  // -1 widens to -1
+  return select(mobile, broadcast(u.inv_mass), Lanes{});
+}
 
 // Both grains' state of a contact (of W contacts in lanes), as pass 2 gathers it.
 template <class T>
@@ -399,6 +432,13 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
           transpose_records([&](int j) { return quad_at(w, jb[j]); }, q);
           s.wb = {q[0], q[1], q[2]};
         }
+        if constexpr (Uniform) {
+          if (uniform->frozen_by_index) {
+            s.inv_ma = inverse_masses_by_index(ja, *uniform);
+            s.inv_mb = inverse_masses_by_index(jb, *uniform);
+            continue;
+          }
+        }
         for (int j = 0; j < W; ++j) {
           s.inv_ma[j] = inv_mass[ja[j]];
           s.inv_mb[j] = inv_mass[jb[j]];
@@ -473,6 +513,11 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
       }
     }
     for (int b = 0; b < batches; ++b) result[b] = evaluate_pair<T>(law, state[b], dt, tally, Uniform ? uniform : nullptr);
+    // The largest overlap is noted contact by contact only in a chunk where some lane may exceed it
+    // (rare once a step's first contacts are noted): a contact within the largest at the chunk's
+    // start stays within it at its turn, so these notes give what noting every contact gives.
+    bool may_exceed = false;
+    for (int b = 0; b < batches; ++b) may_exceed |= any_exceeds(result[b].overlap_ratio, local.max_overlap_ratio);
     for (int b = 0; b < batches; ++b) {
       const std::size_t c0 = chunk0 + static_cast<std::size_t>(b) * W;
       const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
@@ -486,7 +531,6 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
           t[ib[b][j]] -= lanes::get(out.torque_b, j);
         }
         if constexpr (Law::has_history) history[ka[b][j]] = lanes::get(state[b].shear, j);
-        local.note(lanes::get(out.overlap_ratio, j), ia[b][j], ib[b][j], -1);
       };
       if (live == W) {
 #pragma GCC unroll 8
@@ -494,6 +538,8 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
       } else {
         for (int j = 0; j < live; ++j) apply(j);
       }
+      if (may_exceed)
+        for (int j = 0; j < live; ++j) local.note(lanes::get(out.overlap_ratio, j), ia[b][j], ib[b][j], -1);
     }
   }
   local.contacts = static_cast<long>(n_contacts);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -123,6 +124,17 @@ void expect_lanes_match_one_by_one(const Law& law, bool varied) {
     EXPECT_TRUE(same_bits(c1.max_overlap_ratio, c2.max_overlap_ratio));
     EXPECT_EQ(c1.a, c2.a);
     EXPECT_EQ(c1.b, c2.b);
+    // The largest overlap from the positions, pair by pair in list order (the first of equal ones).
+    ContactStats largest;
+    for (std::size_t k = 0; k < nl1.size(); ++k) {
+      const std::uint32_t a = nl1.first()[k], b = nl1.second()[k];
+      const double reach = p1.radius[a] + p1.radius[b], r2 = norm2(p1.x[a] - p1.x[b]);
+      if (r2 < reach * reach) largest.note((reach - std::sqrt(r2)) / reach, a, b, -1);
+    }
+    ASSERT_GT(largest.max_overlap_ratio, 0.0);
+    EXPECT_TRUE(same_bits(c2.max_overlap_ratio, largest.max_overlap_ratio)) << c2.max_overlap_ratio << " vs " << largest.max_overlap_ratio;
+    EXPECT_EQ(c2.a, largest.a);
+    EXPECT_EQ(c2.b, largest.b);
     for (std::size_t i = 0; i < p1.size(); ++i) {
       ASSERT_TRUE(same_bits(p1.f[i], p2.f[i])) << "force on grain " << i << " at step " << step;
       ASSERT_TRUE(same_bits(p1.t[i], p2.t[i])) << "torque on grain " << i << " at step " << step;

@@ -58,7 +58,7 @@ integrate::SpeedReport kick_one_by_one(ParticleStore& p, double dt) {
 }
 
 bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0);
 }
 void expect_same_state(const ParticleStore& a, const ParticleStore& b, const std::string& what) {
   EXPECT_TRUE(same_bits(a.x, b.x)) << what << ": positions";
