@@ -75,25 +75,30 @@ TEST(NeighborList, RebuildTriggersAtHalfTheSkin) {
 }
 
 TEST(NeighborList, RebuildCheckSeesEachGrainAsOneByOne) {
-  // The check runs kLanes grains at a time: a grain anywhere, block or tail, past the limit (or NaN)
-  // asks for a rebuild, and one just within it does not.
+  // The check runs kLanes grains at a time: a mobile grain anywhere, block or tail, past the limit (or
+  // NaN) asks for a rebuild, and one just within it does not; a frozen one only if it is the rotating
+  // disk's and past the limit (a NaN there is not seen: the one-grain form's `>`).
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t n : {3u, 20u, 37u}) {
-    ParticleStore p = random_grains(n, n, 2, 4.0);
-    NeighborList nl(0.2, false);
-    nl.build(p);
-    const double limit2 = 0.25 * 0.2 * 0.2;
-    for (std::size_t i = 2; i < n; ++i)
-      for (int axis = 0; axis < 3; ++axis)
-        for (double step : {0.099, 0.1001, nan}) {
-          ParticleStore moved = p;
-          Vec3 d{};
-          (axis == 0 ? d.x : axis == 1 ? d.y : d.z) = step;
-          moved.x[i] += d;
-          const bool expected = !(norm2(moved.x[i] - p.x[i]) <= limit2);
-          EXPECT_EQ(nl.needs_rebuild(moved), expected) << "grain " << i << " of " << n << ", axis " << axis << ", step " << step;
-        }
-  }
+  for (std::size_t n : {3u, 20u, 37u})
+    for (std::size_t n_frozen : {std::size_t{2}, n / 2}) {
+      ParticleStore p = random_grains(n, n, n_frozen, 4.0);
+      for (std::size_t i = 0; i < n_frozen; ++i) p.family[i] = i % 3 == 1 ? Family::frozen_static : Family::frozen_rotating;
+      NeighborList nl(0.2, false);
+      nl.build(p);
+      const double limit2 = 0.25 * 0.2 * 0.2;
+      for (std::size_t i = 0; i < n; ++i)
+        for (int axis = 0; axis < 3; ++axis)
+          for (double step : {0.099, 0.1001, nan}) {
+            ParticleStore moved = p;
+            Vec3 d{};
+            (axis == 0 ? d.x : axis == 1 ? d.y : d.z) = step;
+            moved.x[i] += d;
+            const double d2 = norm2(moved.x[i] - p.x[i]);
+            const bool expected = i >= n_frozen ? !(d2 <= limit2) : p.family[i] == Family::frozen_rotating && d2 > limit2;
+            EXPECT_EQ(nl.needs_rebuild(moved), expected) << "grain " << i << " of " << n << " (" << n_frozen << " frozen), axis "
+                                                         << axis << ", step " << step;
+          }
+    }
 }
 
 TEST(NeighborList, FrictionlessListStoresNoHistory) {
