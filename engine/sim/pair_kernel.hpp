@@ -273,10 +273,12 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   return select(mobile, broadcast(u.inv_mass), Lanes{});
 }
 
-// Both grains' state of a contact (of W contacts in lanes), as pass 2 gathers it.
+// Both grains' state of a contact (of W contacts in lanes), as pass 2 gathers it: the differences the
+// law reads, dx = x_a - x_b and v_rel = v_a - v_b, taken as the state is gathered (one value instead of
+// two kept for the law).
 template <class T>
 struct PairState {
-  Vec3T<T> xa, xb, va, vb, wa, wb, shear;
+  Vec3T<T> dx, v_rel, wa, wb, shear;
   T ra, rb, inv_ma, inv_mb;
 };
 
@@ -295,7 +297,7 @@ template <class T, class Law, class Tally>
 [[gnu::always_inline]] inline PairResult<T> evaluate_pair(const Law& law, PairState<T>& s, double dt, Tally* tally,
                                                           const UniformGrains* uniform = nullptr) {
   constexpr bool kTangential = Law::tangential_type::active;
-  const Vec3T<T> dx = s.xa - s.xb;
+  const Vec3T<T>& dx = s.dx;
   const T r = sqrt_of(norm2(dx));
   const T reach = uniform ? constant<T>(uniform->diameter) : s.ra + s.rb;  // the mean diameter (d_a + d_b) / 2
   contact::PairKinematics<T> kin;
@@ -318,7 +320,7 @@ template <class T, class Law, class Tally>
   } else {
     kin.m_eff = 1.0 / inv_sum;  // = m_mobile against a frozen grain
   }
-  const Vec3T<T> v_rel = s.va - s.vb;
+  const Vec3T<T>& v_rel = s.v_rel;
   kin.v_n = dot(v_rel, kin.n);
   // Lever arms to the contact point, taken on the plane where the two spheres intersect:
   // a_a = (r^2 + R_a^2 - R_b^2) / 2r, a_a + a_b = r, so the pair exerts no net torque and total
@@ -419,13 +421,13 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
         const std::uint32_t* ja = ia[b];
         const std::uint32_t* jb = ib[b];
         transpose_records([&](int j) { return quad_at(x, ja[j]); }, q);
-        s.xa = {q[0], q[1], q[2]};
+        const Vec3T<Lanes> xa{q[0], q[1], q[2]};
         transpose_records([&](int j) { return quad_at(x, jb[j]); }, q);
-        s.xb = {q[0], q[1], q[2]};
+        s.dx = xa - Vec3T<Lanes>{q[0], q[1], q[2]};
         transpose_records([&](int j) { return quad_at(v, ja[j]); }, q);
-        s.va = {q[0], q[1], q[2]};
+        const Vec3T<Lanes> va{q[0], q[1], q[2]};
         transpose_records([&](int j) { return quad_at(v, jb[j]); }, q);
-        s.vb = {q[0], q[1], q[2]};
+        s.v_rel = va - Vec3T<Lanes>{q[0], q[1], q[2]};
         if constexpr (kTangential) {
           transpose_records([&](int j) { return quad_at(w, ja[j]); }, q);
           s.wa = {q[0], q[1], q[2]};
@@ -463,12 +465,14 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
           load(x, ib[b], qb);
           for (int h = 0; h < 2; ++h)
             for (int c = 0; c < 3; ++c) qb[h][c] = qb[h][c] - qa[h][c];
-          s.xa = {};
-          set(s.xb, qb);
+          Vec3T<T> xb, va, vb;
+          set(xb, qb);
+          s.dx = Vec3T<T>{} - xb;  // a's position is the origin
           load(v, ia[b], qa);
-          set(s.va, qa);
+          set(va, qa);
           load(v, ib[b], qb);
-          set(s.vb, qb);
+          set(vb, qb);
+          s.v_rel = va - vb;
           if constexpr (kTangential) {
             load(w, ia[b], qa);
             set(s.wa, qa);
@@ -484,6 +488,7 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
           continue;
         }
       }
+      Vec3T<T> xa, xb, va, vb;
       for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
         const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
         const std::uint32_t k = contacts.pair[c], i = first[k], m = second[k];
@@ -491,14 +496,14 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
         ia[b][j] = i;
         ib[b][j] = m;
         if constexpr (std::is_same_v<T, SingleLanes>) {  // positions relative to a, in double
-          lanes::set(s.xa, j, Vec3{});
-          lanes::set(s.xb, j, x[m] - x[i]);
+          lanes::set(xa, j, Vec3{});
+          lanes::set(xb, j, x[m] - x[i]);
         } else {
-          lanes::set(s.xa, j, x[i]);
-          lanes::set(s.xb, j, x[m]);
+          lanes::set(xa, j, x[i]);
+          lanes::set(xb, j, x[m]);
         }
-        lanes::set(s.va, j, v[i]);
-        lanes::set(s.vb, j, v[m]);
+        lanes::set(va, j, v[i]);
+        lanes::set(vb, j, v[m]);
         if constexpr (!Uniform) {
           lanes::set(s.ra, j, radius[i]);
           lanes::set(s.rb, j, radius[m]);
@@ -511,6 +516,8 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
         }
         if constexpr (Law::has_history) lanes::set(s.shear, j, history[k]);
       }
+      s.dx = xa - xb;
+      s.v_rel = va - vb;
     }
     for (int b = 0; b < batches; ++b) result[b] = evaluate_pair<T>(law, state[b], dt, tally, Uniform ? uniform : nullptr);
     // The largest overlap is noted contact by contact only in a chunk where some lane may exceed it
@@ -528,7 +535,7 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
         f[ib[b][j]] -= force;
         if constexpr (kTangential) {
           t[ia[b][j]] -= lanes::get(out.torque_a, j);
-          t[ib[b][j]] -= lanes::get(out.torque_b, j);
+          t[ib[b][j]] -= lanes::get(Uniform ? out.torque_a : out.torque_b, j);  // the same with uniform grains
         }
         if constexpr (Law::has_history) history[ka[b][j]] = lanes::get(state[b].shear, j);
       };
