@@ -7,11 +7,14 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
 
 #include "contact/contact_law.hpp"
+#include "core/lane_transpose.hpp"
 #include "core/lanes.hpp"
 #include "particles/particle_store.hpp"
 #include "sim/contact_stats.hpp"
@@ -19,12 +22,14 @@
 
 namespace dem {
 
-// A candidate that touches the wall: the grain, the wall's normal (towards the grain) and the overlap.
+// A candidate that touches the wall: the grain, the wall's normal (towards the grain) and the overlap
+// (n and overlap: four consecutive doubles, one record for the lanes' transpose).
 struct WallTouch {
   std::uint32_t i;
   Vec3 n;
   double overlap;
 };
+static_assert(offsetof(WallTouch, overlap) == offsetof(WallTouch, n) + sizeof(Vec3), "n, overlap: one record");
 
 // A grain's state against the wall (of W contacts in lanes), and what the contact gives it.
 template <class T>
@@ -87,18 +92,50 @@ void wall_forces_of(const Law& law, ParticleStore& p, const Wall& wall, int slot
     const int live = static_cast<int>(std::min<std::size_t>(W, n_touching - c0));
     std::uint32_t grain[W];
     WallState<T> s;
-    for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
-      const WallTouch& c = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))];
-      grain[j] = c.i;
-      lanes::set(s.n, j, c.n);
-      lanes::set(s.overlap, j, c.overlap);
-      if constexpr (!Uniform) {
-        lanes::set(s.radius, j, p.radius[c.i]);
-        lanes::set(s.mass, j, p.mass[c.i]);
+    for (int j = 0; j < W; ++j) grain[j] = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))].i;
+    // A full batch in Lanes loads each record with one vector load and a transpose (core/lane_transpose.hpp):
+    // a touch's normal and overlap are four consecutive doubles, and a grain's v, w and history are
+    // each a Vec3 and the next one's first double (quad_at), so not for the store's last grain (the
+    // candidates are in index order: the batch's last grain is its largest).
+    bool in_vectors = false;
+    if constexpr (std::is_same_v<T, Lanes>) {
+      in_vectors = live == W && std::size_t{grain[W - 1]} + 1 < p.size();
+      if (in_vectors) {
+        Lanes q[4];
+        transpose_records([&](int j) {
+          Quad r;
+          std::memcpy(&r, &touching[c0 + static_cast<std::size_t>(j)].n, sizeof r);
+          return r;
+        }, q);
+        s.n = {q[0], q[1], q[2]};
+        s.overlap = q[3];
+        transpose_records([&](int j) { return quad_at(p.v.data(), grain[j]); }, q);
+        s.v = {q[0], q[1], q[2]};
+        if constexpr (Law::tangential_type::active) {
+          transpose_records([&](int j) { return quad_at(p.w.data(), grain[j]); }, q);
+          s.w = {q[0], q[1], q[2]};
+        }
+        if constexpr (Law::has_history) {
+          transpose_records([&](int j) { return quad_at(history, grain[j]); }, q);
+          s.shear = {q[0], q[1], q[2]};
+        }
+        if constexpr (!Uniform)
+          for (int j = 0; j < W; ++j) s.radius[j] = p.radius[grain[j]], s.mass[j] = p.mass[grain[j]];
       }
-      lanes::set(s.v, j, p.v[c.i]);
-      if constexpr (Law::tangential_type::active) lanes::set(s.w, j, p.w[c.i]);
-      if constexpr (Law::has_history) lanes::set(s.shear, j, history[c.i]);
+    }
+    if (!in_vectors) {
+      for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
+        const WallTouch& c = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))];
+        lanes::set(s.n, j, c.n);
+        lanes::set(s.overlap, j, c.overlap);
+        if constexpr (!Uniform) {
+          lanes::set(s.radius, j, p.radius[c.i]);
+          lanes::set(s.mass, j, p.mass[c.i]);
+        }
+        lanes::set(s.v, j, p.v[c.i]);
+        if constexpr (Law::tangential_type::active) lanes::set(s.w, j, p.w[c.i]);
+        if constexpr (Law::has_history) lanes::set(s.shear, j, history[c.i]);
+      }
     }
     const WallResult<T> out = evaluate_wall<T>(law, s, dt, tally, Uniform ? uniform : nullptr);
     for (int j = 0; j < live; ++j) {
