@@ -69,6 +69,24 @@ inline constexpr MaskTables kMaskTables = make_mask_tables();
   return static_cast<unsigned>(__builtin_popcount(bits));
 }
 
+// Writes values[j] for each set bit j of `bits`, in increasing j, to out[0], out[1], ...; returns how
+// many. Reads kLanes values and may write up to kLanes.
+[[gnu::always_inline]] inline unsigned pack_set_values(unsigned bits, const std::uint32_t* values, std::uint32_t* out) {
+#if defined(__AVX512F__)
+  const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(values));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_maskz_compress_epi32(static_cast<__mmask8>(bits), v));
+#elif defined(__AVX2__)
+  std::uint32_t positions;
+  std::memcpy(&positions, detail::kMaskTables.positions[bits].data(), sizeof positions);
+  const __m128i order = _mm_cvtepu8_epi32(_mm_cvtsi32_si128(static_cast<int>(positions)));
+  const __m128 v = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(values)));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_castps_si128(_mm_permutevar_ps(v, order)));
+#else
+  for (int j = 0; j < kLanes; ++j) out[j] = values[detail::kMaskTables.positions[bits][j]];
+#endif
+  return static_cast<unsigned>(__builtin_popcount(bits));
+}
+
 // Byte j is 1 where bit j of `bits` is set, 0 elsewhere (kLanes bytes; the rest are 0).
 [[gnu::always_inline]] inline std::uint64_t spread_to_bytes(unsigned bits) { return detail::kMaskTables.bytes[bits]; }
 

@@ -94,7 +94,15 @@ inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
 // `touched_of`), and whether the grains are uniform (found at each list generation: radii and masses
 // change only where the list is rebuilt).
 struct ContactScratch {
+  // Room after the contacts for a batch's spare lanes (a batch of SingleLanes is the widest).
+  static constexpr std::size_t kPad = 2 * kLanes;
   std::vector<std::uint32_t> pair;
+  // In the lanes (find_contacts_in_lanes writes them): the contacts' grains in the order of `pair`
+  // (first_of[c] = nl.first()[pair[c]]), and in all three kPad copies of the last contact after the
+  // `listed_contacts` contacts, so that pass 2 takes a batch's indices with vector copies, its spare
+  // lanes repeating the last contact.
+  std::vector<std::uint32_t> first_of, second_of;
+  std::size_t listed_contacts = SIZE_MAX;  // SIZE_MAX: not written for this step's contacts
   std::vector<std::uint8_t> touched;
   std::uint64_t touched_of = 0;
   std::optional<UniformGrains> uniform;
@@ -168,6 +176,7 @@ std::size_t find_contacts(const ParticleStore& p, NeighborList& nl, ContactScrat
   }
   std::uint8_t* __restrict touched_before = out.touched.data();
   std::uint32_t* __restrict pair = out.pair.data();
+  out.listed_contacts = SIZE_MAX;
   std::size_t n = 0;
   const std::size_t n_first = nl.offsets().empty() ? 0 : nl.offsets().size() - 1;
   for (std::size_t a = 0; a < n_first; ++a) {
@@ -206,13 +215,17 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
   const std::size_t listed = nl.size();
   // pack_set_lanes writes kLanes values from pair + n, and n <= k0: they end within the list's size.
-  out.pair.resize(listed);
+  out.pair.resize(listed + ContactScratch::kPad);
+  out.first_of.resize(listed + ContactScratch::kPad);
+  out.second_of.resize(listed + ContactScratch::kPad);
   if (WithHistory && (out.touched_of != nl.generation() || out.touched.size() != listed)) {
     out.touched.assign(listed, 1);  // a new list: any pair may hold a history
     out.touched_of = nl.generation();
   }
   std::uint8_t* __restrict touched_before = out.touched.data();
   std::uint32_t* __restrict pair = out.pair.data();
+  std::uint32_t* __restrict first_of = out.first_of.data();
+  std::uint32_t* __restrict second_of = out.second_of.data();
   std::size_t n = 0;
   // One listed pair as find_contacts takes it: the last ones (fewer than kLanes), and batches that
   // hold the store's last grain.
@@ -220,6 +233,8 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
     const double reach = radius[first[k]] + radius[second[k]];
     const bool touching = norm2(x[first[k]] - x[second[k]]) < reach * reach;
     pair[n] = static_cast<std::uint32_t>(k);
+    first_of[n] = first[k];
+    second_of[n] = second[k];
     n += touching ? 1 : 0;
     if constexpr (WithHistory) {
       if (touched_before[k] > static_cast<std::uint8_t>(touching)) history[k] = Vec3{};
@@ -247,6 +262,8 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
       reach = ra + rb;
     }
     const unsigned touching = mask_bits(norm2(xa - xb) < reach * reach);
+    pack_set_values(touching, first + k0, first_of + n);
+    pack_set_values(touching, second + k0, second_of + n);
     n += pack_set_lanes(touching, static_cast<std::uint32_t>(k0), pair + n);
     if constexpr (WithHistory) {
       std::uint64_t before = 0;
@@ -259,6 +276,13 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
     }
   }
   for (std::size_t k = k0; k < listed; ++k) one_pair(k);
+  if (n > 0) {
+    for (std::size_t j = 0; j < ContactScratch::kPad; ++j)
+      pair[n + j] = pair[n - 1], first_of[n + j] = first_of[n - 1], second_of[n + j] = second_of[n - 1];
+    out.listed_contacts = n;
+  } else {
+    out.listed_contacts = SIZE_MAX;
+  }
   return n;
 }
 }  // namespace SHEAR3D_LANES_NAMESPACE
@@ -391,12 +415,18 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
       const int live = static_cast<int>(std::min<std::size_t>(W, n_contacts - c0));
       PairState<T>& s = state[b];
       if constexpr (!std::is_same_v<T, double>) {  // the batch's list indices and grains
-        for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
-          const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
-          const std::uint32_t k = contacts.pair[c];
-          ka[b][j] = k;
-          ia[b][j] = first[k];
-          ib[b][j] = second[k];
+        if (contacts.listed_contacts == n_contacts) {  // as pass 1 in lanes wrote them, padded
+          std::memcpy(ka[b], &contacts.pair[c0], sizeof ka[b]);
+          std::memcpy(ia[b], &contacts.first_of[c0], sizeof ia[b]);
+          std::memcpy(ib[b], &contacts.second_of[c0], sizeof ib[b]);
+        } else {
+          for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
+            const std::size_t c = c0 + static_cast<std::size_t>(std::min(j, live - 1));
+            const std::uint32_t k = contacts.pair[c];
+            ka[b][j] = k;
+            ia[b][j] = first[k];
+            ib[b][j] = second[k];
+          }
         }
       }
       if constexpr (std::is_same_v<T, Lanes>) {

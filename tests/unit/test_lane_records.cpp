@@ -1,8 +1,9 @@
-// The moves the passes in lanes make (core/lane_transpose.hpp, core/lane_mask.hpp, core/flat_lanes.hpp),
-// against what they promise lane by lane: records transposed into lanes, masks as bits, the true lanes'
-// indices packed in order, the bits spread to bytes, a number per grain spread over its components and
-// the components taken back by grain (and the force reset built on them). Exhaustive over the masks of kLanes lanes; built for each
-// instruction set like test_pair_kernel, since each has its own code.
+// The moves the passes in lanes make (core/lane_transpose.hpp, core/lane_mask.hpp,
+// core/flat_lanes.hpp), against what they promise lane by lane: records transposed into lanes, masks
+// as bits, the true lanes' indices (and given values) packed in order, the bits spread to bytes, a
+// number per grain spread over its components and the components taken back by grain (and the force
+// reset built on them). Exhaustive over the masks of kLanes lanes; built for each instruction set like
+// test_pair_kernel, since each has its own code.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -49,6 +50,18 @@ TEST(LaneRecords, MasksBecomeBitsPackedIndicesAndBytes) {
       }
     }
     ASSERT_EQ(out[kLanes], 0xdeadbeefu) << "wrote past kLanes values";
+
+    std::uint32_t values[kLanes], packed[kLanes + 1];
+    for (int j = 0; j < kLanes; ++j) values[j] = 7000u + 13u * static_cast<unsigned>(j);
+    for (auto& o : packed) o = 0xdeadbeef;
+    ASSERT_EQ(pack_set_values(bits, values, packed), n);
+    k = 0;
+    for (int j = 0; j < kLanes; ++j) {
+      if ((bits >> j) & 1u) {
+        ASSERT_EQ(packed[k++], values[j]) << "mask " << bits;
+      }
+    }
+    ASSERT_EQ(packed[kLanes], 0xdeadbeefu) << "wrote past kLanes values";
 
     const std::uint64_t bytes = spread_to_bytes(bits);
     for (int j = 0; j < 8; ++j) ASSERT_EQ((bytes >> (8 * j)) & 0xffu, j < kLanes ? (bits >> j) & 1u : 0u) << "mask " << bits;

@@ -428,6 +428,14 @@ TEST(PairKernel, PassOneInLanesFindsTheSamePairs) {
       ASSERT_EQ(n1, n2) << "call " << call;
       ASSERT_GT(n1, 500u);
       for (std::size_t c = 0; c < n1; ++c) ASSERT_EQ(s1.pair[c], s2.pair[c]) << "contact " << c;
+      // The contacts' grains as pass 2 copies them, and the last contact's copies after them.
+      ASSERT_EQ(s2.listed_contacts, n2);
+      for (std::size_t c = 0; c < n2 + ContactScratch::kPad; ++c) {
+        const std::uint32_t k = s2.pair[std::min(c, n2 - 1)];
+        ASSERT_EQ(s2.pair[c], k) << "contact " << c;
+        ASSERT_EQ(s2.first_of[c], nl2.first()[k]) << "contact " << c;
+        ASSERT_EQ(s2.second_of[c], nl2.second()[k]) << "contact " << c;
+      }
       ASSERT_EQ(s1.touched, s2.touched);
       for (std::size_t k = 0; k < nl1.size(); ++k) {
         ASSERT_TRUE(same_bits(nl1.shear()[k], nl2.shear()[k])) << "history " << k;
