@@ -2,7 +2,8 @@
 // Lanes (parts 0, 1, 2), so a loop that does the same to every component of every grain runs a part
 // at a time with plain vector loads and stores, no transposes. A number per grain (an inverse mass)
 // multiplies its own grain's three components: spread_to_part puts it in their lanes; a sum over a
-// grain's components needs them in lanes by grain again: by_component.
+// grain's components needs them in lanes by grain again: by_component. for_each_part runs a loop's
+// body for the three parts.
 #pragma once
 
 #include <cstring>
@@ -15,10 +16,20 @@ namespace dem {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_standard_layout_v<Vec3>, "a Vec3 array is its doubles");
 
-// A Vec3 and its first double are pointer-interconvertible (standard layout), and an empty array's
-// null stays null.
+// The array's doubles: 3 n of them, without padding (the assertion above), read through the cast as
+// GCC's vector loads read memory (memcpy); an empty array's null stays null.
 [[gnu::always_inline]] inline double* components_of(Vec3* a) { return reinterpret_cast<double*>(a); }
 [[gnu::always_inline]] inline const double* components_of(const Vec3* a) { return reinterpret_cast<const double*>(a); }
+
+inline namespace SHEAR3D_LANES_NAMESPACE {  // bodies and return types depend on kLanes (core/lanes.hpp)
+
+// f(part) for the three parts of kLanes grains' components, part an integral constant.
+template <class F>
+[[gnu::always_inline]] inline void for_each_part(F f) {
+  f(std::integral_constant<int, 0>{});
+  f(std::integral_constant<int, 1>{});
+  f(std::integral_constant<int, 2>{});
+}
 
 [[gnu::always_inline]] inline Lanes load_lanes(const double* at) {
   Lanes v;
@@ -73,4 +84,5 @@ template <int Part>
 #endif
 }
 
+}  // namespace SHEAR3D_LANES_NAMESPACE
 }  // namespace dem

@@ -30,6 +30,9 @@ inline namespace SHEAR3D_LANES_NAMESPACE {  // core/lanes.hpp
 #endif
 }
 
+// Whether every lane of m is true.
+[[gnu::always_inline]] inline bool all_lanes(LaneMask m) { return mask_bits(m) == (1u << kLanes) - 1u; }
+
 namespace detail {
 // For each mask of kLanes bits: the set bits' positions in order (AVX2's packing), and one byte per bit.
 struct MaskTables {

@@ -4,11 +4,20 @@
 // Moves only: the bits are those of the records.
 #pragma once
 
+#include <cstring>
+
 #include "core/lanes.hpp"
 
 namespace dem {
 
 using Quad = double __attribute__((vector_size(32)));  // one record: four doubles
+
+// The four doubles from `at` as one record (one unaligned vector load).
+[[gnu::always_inline]] inline Quad load_quad(const void* at) {
+  Quad q;
+  std::memcpy(&q, at, sizeof q);
+  return q;
+}
 
 namespace detail {
 // The 4x4 transpose of each 256-bit part of four Lanes (the unpack-and-permute one: pairs within

@@ -3,21 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include "core/flat_lanes.hpp"
 #include "core/lane_mask.hpp"
 
 namespace dem::integrate {
 namespace {
-
-// f(part) for the three parts of kLanes grains' components (core/flat_lanes.hpp).
-template <class F>
-[[gnu::always_inline]] inline void for_each_part(F f) {
-  f(std::integral_constant<int, 0>{});
-  f(std::integral_constant<int, 1>{});
-  f(std::integral_constant<int, 2>{});
-}
 
 // Every component of a kicked velocity or spin below it in magnitude: its square and the sum of three
 // are finite (3e300 < DBL_MAX), so a block within it needs no per-grain finiteness check.
@@ -83,7 +74,7 @@ SpeedReport kick(ParticleStore& p, double dt) {
       wk[part.value] = load_lanes(w + at) + spread_to_part<part.value>(kick_w) * load_lanes(t + at);
       within &= (abs_of(vk[part.value]) < safe) & (abs_of(wk[part.value]) < safe);  // false for NaN
     });
-    if (mask_bits(within) != (1u << kLanes) - 1u) break;
+    if (!all_lanes(within)) break;
     for_each_part([&](auto part) __attribute__((always_inline)) {
       const std::size_t at = 3 * i + static_cast<std::size_t>(part.value * kLanes);
       store_lanes(v + at, vk[part.value]);

@@ -126,12 +126,12 @@ bool NeighborList::needs_rebuild(const ParticleStore& p) const {
   std::size_t i = p.n_frozen;
   for (; i + kLanes <= p.size(); i += kLanes) {
     Lanes d[3], c[3];
-    for (int part = 0; part < 3; ++part) {
-      const std::size_t at = 3 * i + static_cast<std::size_t>(part * kLanes);
-      d[part] = load_lanes(x + at) - load_lanes(x0 + at);
-    }
+    for_each_part([&](auto part) __attribute__((always_inline)) {
+      const std::size_t at = 3 * i + static_cast<std::size_t>(part.value * kLanes);
+      d[part.value] = load_lanes(x + at) - load_lanes(x0 + at);
+    });
     by_component(d, c);
-    if (mask_bits(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] <= limit) != (1u << kLanes) - 1u) return true;
+    if (!all_lanes(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] <= limit)) return true;
   }
   for (; i < p.size(); ++i)
     if (!(norm2(p.x[i] - x_at_build_[i]) <= limit2)) return true;

@@ -29,9 +29,9 @@ inline void reset_forces(ParticleStore& p, const Vec3& gravity, bool weighed) {
   std::size_t i = n_frozen;
   for (; i + kLanes <= n; i += kLanes) {
     const Lanes m = load_lanes(&p.mass[i]);
-    store_lanes(f + 3 * i, spread_to_part<0>(m) * g_part[0]);
-    store_lanes(f + 3 * i + kLanes, spread_to_part<1>(m) * g_part[1]);
-    store_lanes(f + 3 * i + 2 * kLanes, spread_to_part<2>(m) * g_part[2]);
+    for_each_part([&](auto part) __attribute__((always_inline)) {
+      store_lanes(f + 3 * i + static_cast<std::size_t>(part.value * kLanes), spread_to_part<part.value>(m) * g_part[part.value]);
+    });
   }
   for (; i < n; ++i) p.f[i] = p.mass[i] * gravity;
 }

@@ -76,11 +76,7 @@ inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
 // doubles one by one took most of the passes' time, and the arrays stay as dense as they are:
 // neighbours' state shares cache lines, which a padded copy would spread (and copying it each step
 // costs its own traffic: measured, bench/README.md).
-[[gnu::always_inline]] inline Quad quad_at(const Vec3* a, std::uint32_t i) {
-  Quad q;
-  std::memcpy(&q, &a[i], sizeof q);
-  return q;
-}
+[[gnu::always_inline]] inline Quad quad_at(const Vec3* a, std::uint32_t i) { return load_quad(&a[i]); }
 
 // The largest of n indices.
 [[gnu::always_inline]] inline std::uint32_t largest(const std::uint32_t* index, int n) {
@@ -94,8 +90,9 @@ inline std::optional<UniformGrains> uniform_grains(const ParticleStore& p) {
 // `touched_of`), and whether the grains are uniform (found at each list generation: radii and masses
 // change only where the list is rebuilt).
 struct ContactScratch {
-  // Room after the contacts for a batch's spare lanes (a batch of SingleLanes is the widest).
-  static constexpr std::size_t kPad = 2 * kLanes;
+  // Room after the contacts for a batch's spare lanes: the widest batch of any instruction set (16
+  // SingleLanes with AVX-512), so that the struct is one definition at every width.
+  static constexpr std::size_t kPad = 16;
   std::vector<std::uint32_t> pair;
   // In the lanes (find_contacts_in_lanes writes them): the contacts' grains in the order of `pair`
   // (first_of[c] = nl.first()[pair[c]]), and in all three kPad copies of the last contact after the
@@ -109,6 +106,8 @@ struct ContactScratch {
   std::uint64_t uniform_of = 0;
   std::size_t uniform_size = 0;
 };
+
+static_assert(ContactScratch::kPad >= static_cast<std::size_t>(kSingleLanes), "a batch's spare lanes fit the padding");
 
 // scratch.uniform for this list generation.
 inline const std::optional<UniformGrains>& find_uniform(const ParticleStore& p, const NeighborList& nl, ContactScratch& scratch) {
@@ -214,7 +213,8 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   const std::size_t n_grains = p.size();
   Vec3* __restrict history = WithHistory ? nl.shear().data() : nullptr;
   const std::size_t listed = nl.size();
-  // pack_set_lanes writes kLanes values from pair + n, and n <= k0: they end within the list's size.
+  // pack_set_lanes and pack_set_values write kLanes values from pair + n (first_of + n, second_of + n),
+  // and n <= k0: they end within the list's size. The kPad after it take the last contact's copies.
   out.pair.resize(listed + ContactScratch::kPad);
   out.first_of.resize(listed + ContactScratch::kPad);
   out.second_of.resize(listed + ContactScratch::kPad);
@@ -289,6 +289,7 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
 
 // The inverse masses of kLanes grains from their indices, with u.frozen_by_index: u.inv_mass, or 0
 // below u.n_frozen (the values the store holds, without loading them).
+inline namespace SHEAR3D_LANES_NAMESPACE {  // its body and return type depend on kLanes (core/lanes.hpp)
 [[gnu::always_inline]] inline Lanes inverse_masses_by_index(const std::uint32_t* index, const UniformGrains& u) {
   using LaneIndex = std::uint32_t __attribute__((vector_size(4 * kLanes)));
   LaneIndex i;
@@ -296,6 +297,7 @@ std::size_t find_contacts_in_lanes(const ParticleStore& p, NeighborList& nl, Con
   const LaneMask mobile = __builtin_convertvector(i >= u.n_frozen, LaneMask);  // -1 widens to -1
   return select(mobile, broadcast(u.inv_mass), Lanes{});
 }
+}  // namespace SHEAR3D_LANES_NAMESPACE
 
 // Both grains' state of a contact (of W contacts in lanes), as pass 2 gathers it: the differences the
 // law reads, dx = x_a - x_b and v_rel = v_a - v_b, taken as the state is gathered (one value instead of
@@ -438,11 +440,7 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
           // A history and the next one's first component in one load, when there is a next one (the
           // lanes' list indices increase, so only the last lane's needs the check).
           if (ka[b][W - 1] + 1 < listed) {
-            transpose_records([&](int j) {
-              Quad h;
-              std::memcpy(&h, &history[ka[b][j]], sizeof h);
-              return h;
-            }, q);
+            transpose_records([&](int j) { return quad_at(history, ka[b][j]); }, q);
             s.shear = {q[0], q[1], q[2]};
           } else {
             for (int j = 0; j < W; ++j) lanes::set(s.shear, j, history[ka[b][j]]);

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstring>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -18,7 +17,7 @@
 #include "core/lanes.hpp"
 #include "particles/particle_store.hpp"
 #include "sim/contact_stats.hpp"
-#include "sim/pair_kernel.hpp"  // lanes::count, lanes::set, lanes::get
+#include "sim/pair_kernel.hpp"  // lanes::count, lanes::set, lanes::get, quad_at, largest
 
 namespace dem {
 
@@ -95,18 +94,13 @@ void wall_forces_of(const Law& law, ParticleStore& p, const Wall& wall, int slot
     for (int j = 0; j < W; ++j) grain[j] = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))].i;
     // A full batch in Lanes loads each record with one vector load and a transpose (core/lane_transpose.hpp):
     // a touch's normal and overlap are four consecutive doubles, and a grain's v, w and history are
-    // each a Vec3 and the next one's first double (quad_at), so not for the store's last grain (the
-    // candidates are in index order: the batch's last grain is its largest).
+    // each a Vec3 and the next one's first double (quad_at), so not with the store's last grain.
     bool in_vectors = false;
     if constexpr (std::is_same_v<T, Lanes>) {
-      in_vectors = live == W && std::size_t{grain[W - 1]} + 1 < p.size();
+      in_vectors = live == W && std::size_t{largest(grain, W)} + 1 < p.size();
       if (in_vectors) {
         Lanes q[4];
-        transpose_records([&](int j) {
-          Quad r;
-          std::memcpy(&r, &touching[c0 + static_cast<std::size_t>(j)].n, sizeof r);
-          return r;
-        }, q);
+        transpose_records([&](int j) { return load_quad(&touching[c0 + static_cast<std::size_t>(j)].n); }, q);
         s.n = {q[0], q[1], q[2]};
         s.overlap = q[3];
         transpose_records([&](int j) { return quad_at(p.v.data(), grain[j]); }, q);

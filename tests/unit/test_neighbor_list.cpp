@@ -88,10 +88,13 @@ TEST(NeighborList, RebuildCheckSeesEachGrainAsOneByOne) {
       const double limit2 = 0.25 * 0.2 * 0.2;
       for (std::size_t i = 0; i < n; ++i)
         for (int axis = 0; axis < 3; ++axis)
-          for (double step : {0.099, 0.1001, nan}) {
+          for (double step : {0.099, 0.1001, nan, -0.08}) {
             ParticleStore moved = p;
             Vec3 d{};
             (axis == 0 ? d.x : axis == 1 ? d.y : d.z) = step;
+            // -0.08: along this axis and the next, each within the limit alone, past it together
+            // (0.0128 > 0.01): the grain's components must be summed together.
+            if (step == -0.08) (axis == 0 ? d.y : axis == 1 ? d.z : d.x) = 0.08;
             moved.x[i] += d;
             const double d2 = norm2(moved.x[i] - p.x[i]);
             const bool expected = i >= n_frozen ? !(d2 <= limit2) : p.family[i] == Family::frozen_rotating && d2 > limit2;

@@ -84,6 +84,12 @@ TEST(PairKernel, UniformGrainsAreFoundAndRefused) {
   EXPECT_TRUE(u->unit_diameter);
   EXPECT_EQ(u->m_eff_mobile, 1.0 / (2.0 * u->inv_mass));
   EXPECT_EQ(u->m_eff_frozen, 1.0 / u->inv_mass);
+  EXPECT_TRUE(u->frozen_by_index) << "a serial store: frozen exactly below n_frozen";
+  EXPECT_EQ(u->n_frozen, p.n_frozen);
+  ParticleStore ghosted = p;  // the last grain a ghost: frozen or not, its index does not say
+  ghosted.n_ghost = 1;
+  ASSERT_TRUE(uniform_grains(ghosted).has_value());
+  EXPECT_FALSE(uniform_grains(ghosted)->frozen_by_index);
   EXPECT_FALSE(uniform_grains(varied_sizes(p)).has_value());
   ParticleStore one_radius = p;  // a frozen grain of another size
   one_radius.radius[0] = 0.6;

@@ -7,9 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "core/rng.hpp"
 #include "integrate/velocity_verlet.hpp"
+#include "support/same_bits.hpp"
 
 namespace dem {
 namespace {
@@ -57,16 +60,16 @@ integrate::SpeedReport kick_one_by_one(ParticleStore& p, double dt) {
   return r;
 }
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0);
-}
+using test::same_bits;
+
 void expect_same_state(const ParticleStore& a, const ParticleStore& b, const std::string& what) {
   EXPECT_TRUE(same_bits(a.x, b.x)) << what << ": positions";
   EXPECT_TRUE(same_bits(a.v, b.v)) << what << ": velocities";
   EXPECT_TRUE(same_bits(a.w, b.w)) << what << ": spins";
 }
 
-// Stores whose mobile range starts and ends anywhere in a block, and shorter than one.
+// Stores of 0 to 3 blocks and 3 more mobile grains (every tail length, and shorter than a block),
+// after 0, 1 or 5 frozen ones.
 template <class F>
 void for_each_layout(F f) {
   for (std::size_t n_frozen : {0u, 1u, 5u})
