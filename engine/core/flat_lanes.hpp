@@ -6,6 +6,7 @@
 // body for the three parts.
 #pragma once
 
+#include <cstddef>
 #include <cstring>
 #include <type_traits>
 
@@ -22,6 +23,11 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_standard_layout_v<Ve
 [[gnu::always_inline]] inline const double* components_of(const Vec3* a) { return reinterpret_cast<const double*>(a); }
 
 inline namespace SHEAR3D_LANES_NAMESPACE {  // bodies and return types depend on kLanes (core/lanes.hpp)
+
+// Where part `part` of the block of grains starting at grain i begins among the doubles.
+[[gnu::always_inline]] inline std::size_t part_at(std::size_t i, int part) {
+  return 3 * i + static_cast<std::size_t>(part * kLanes);
+}
 
 // f(part) for the three parts of kLanes grains' components, part an integral constant.
 template <class F>

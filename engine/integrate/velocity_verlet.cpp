@@ -14,6 +14,13 @@ namespace {
 // are finite (3e300 < DBL_MAX), so a block within it needs no per-grain finiteness check.
 constexpr double kSafeComponent = 1e150;
 
+// Part `Part` of a block's velocities (or spins) a after a half kick: a + (half / m) f, the one-grain
+// form's operations, `scale` holding half / m (half / I) grain by grain.
+template <int Part>
+[[gnu::always_inline]] inline Lanes kicked(const double* a, const double* force, Lanes scale, std::size_t i) {
+  return load_lanes(a + part_at(i, Part)) + spread_to_part<Part>(scale) * load_lanes(force + part_at(i, Part));
+}
+
 }  // namespace
 
 // The mobile grains kLanes at a time as flat doubles (core/flat_lanes.hpp), the rest one by one: each
@@ -31,10 +38,10 @@ void kick_drift(ParticleStore& p, double dt) {
     const Lanes kick_v = half * load_lanes(&p.inv_mass[i]);  // half * inv_mass[i], grain by grain
     const Lanes kick_w = half * load_lanes(&p.inv_inertia[i]);
     for_each_part([&](auto part) __attribute__((always_inline)) {
-      const std::size_t at = 3 * i + static_cast<std::size_t>(part.value * kLanes);
-      const Lanes vk = load_lanes(v + at) + spread_to_part<part.value>(kick_v) * load_lanes(f + at);
+      const std::size_t at = part_at(i, part.value);
+      const Lanes vk = kicked<part.value>(v, f, kick_v, i);
       store_lanes(v + at, vk);
-      store_lanes(w + at, load_lanes(w + at) + spread_to_part<part.value>(kick_w) * load_lanes(t + at));
+      store_lanes(w + at, kicked<part.value>(w, t, kick_w, i));
       store_lanes(x + at, load_lanes(x + at) + dt * vk);
     });
   }
@@ -69,16 +76,14 @@ SpeedReport kick(ParticleStore& p, double dt) {
     Lanes vk[3], wk[3];
     LaneMask within = LaneMask{} - 1;  // all true
     for_each_part([&](auto part) __attribute__((always_inline)) {
-      const std::size_t at = 3 * i + static_cast<std::size_t>(part.value * kLanes);
-      vk[part.value] = load_lanes(v + at) + spread_to_part<part.value>(kick_v) * load_lanes(f + at);
-      wk[part.value] = load_lanes(w + at) + spread_to_part<part.value>(kick_w) * load_lanes(t + at);
+      vk[part.value] = kicked<part.value>(v, f, kick_v, i);
+      wk[part.value] = kicked<part.value>(w, t, kick_w, i);
       within &= (abs_of(vk[part.value]) < safe) & (abs_of(wk[part.value]) < safe);  // false for NaN
     });
     if (!all_lanes(within)) break;
     for_each_part([&](auto part) __attribute__((always_inline)) {
-      const std::size_t at = 3 * i + static_cast<std::size_t>(part.value * kLanes);
-      store_lanes(v + at, vk[part.value]);
-      store_lanes(w + at, wk[part.value]);
+      store_lanes(v + part_at(i, part.value), vk[part.value]);
+      store_lanes(w + part_at(i, part.value), wk[part.value]);
     });
     Lanes c[3];
     by_component(vk, c);

@@ -127,8 +127,7 @@ bool NeighborList::needs_rebuild(const ParticleStore& p) const {
   for (; i + kLanes <= p.size(); i += kLanes) {
     Lanes d[3], c[3];
     for_each_part([&](auto part) __attribute__((always_inline)) {
-      const std::size_t at = 3 * i + static_cast<std::size_t>(part.value * kLanes);
-      d[part.value] = load_lanes(x + at) - load_lanes(x0 + at);
+      d[part.value] = load_lanes(x + part_at(i, part.value)) - load_lanes(x0 + part_at(i, part.value));
     });
     by_component(d, c);
     if (!all_lanes(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] <= limit)) return true;

@@ -30,7 +30,7 @@ inline void reset_forces(ParticleStore& p, const Vec3& gravity, bool weighed) {
   for (; i + kLanes <= n; i += kLanes) {
     const Lanes m = load_lanes(&p.mass[i]);
     for_each_part([&](auto part) __attribute__((always_inline)) {
-      store_lanes(f + 3 * i + static_cast<std::size_t>(part.value * kLanes), spread_to_part<part.value>(m) * g_part[part.value]);
+      store_lanes(f + part_at(i, part.value), spread_to_part<part.value>(m) * g_part[part.value]);
     });
   }
   for (; i < n; ++i) p.f[i] = p.mass[i] * gravity;
