@@ -28,7 +28,33 @@ struct ContactLaw {
   template <class T, class Tally = NoEnergyTally>
   [[gnu::always_inline]] ContactForce<T> evaluate(const PairKinematics<T>& k, Vec3T<T>& shear, double dt,
                                                   Tally* tally = nullptr) const {
-    const T scale = normal.scale(k.overlap_ratio);
+    const T before = prepare(k, shear);
+    return finish(k, shear, before, trial(k, shear, before, dt, tally), dt, tally);
+  }
+
+  // evaluate() in three steps, for a batch kernel that runs each step over several batches before the
+  // next, so that more independent work is in flight than one batch's chain of square roots and
+  // divisions (sim/pair_kernel.hpp). The same operations, so the same bits.
+  //
+  // 1. The history turned into the contact's tangent plane; returns |Delta s_t|^2 before.
+  template <class T>
+  [[gnu::always_inline]] T prepare(const PairKinematics<T>& k, Vec3T<T>& shear) const {
+    if constexpr (has_history) return tangential.rotate_history(k.n, shear);
+    else return (void)k, (void)shear, T{};
+  }
+
+  // 2. The normal force and the tangential trial force.
+  template <class T>
+  struct TrialOf {
+    T scale, fn;
+    TangentialTrial<T> tangential;
+  };
+  template <class T, class Tally = NoEnergyTally>
+  [[gnu::always_inline]] TrialOf<T> trial(const PairKinematics<T>& k, Vec3T<T>& shear, const T& before, double dt,
+                                          Tally* tally = nullptr) const {
+    TrialOf<T> out{};
+    out.scale = normal.scale(k.overlap_ratio);
+    const T& scale = out.scale;
     T fn = normal.k_n * k.overlap;
     if constexpr (Tally::active) tally->elastic_normal += Normal::energy_factor * fn * k.overlap * scale;
     if constexpr (Damping::active) {
@@ -36,12 +62,26 @@ struct ContactLaw {
       if constexpr (Tally::active) tally->damping_power += scale * damping.force(k.m_eff, k.v_n) * k.v_n;
     }
     fn *= scale;
-    ContactForce<T> out{fn * k.n, {}};
+    out.fn = fn;
+    if constexpr (Tangential::active) out.tangential = tangential.trial(k, scale, fn, shear, before, dt, tally);
+    (void)shear;
+    (void)before;
+    (void)dt;
+    (void)tally;
+    return out;
+  }
+
+  // 3. The Coulomb cap and the total force.
+  template <class T, class Tally = NoEnergyTally>
+  [[gnu::always_inline]] ContactForce<T> finish(const PairKinematics<T>& k, Vec3T<T>& shear, const T& before, const TrialOf<T>& t,
+                                                double dt, Tally* tally = nullptr) const {
+    ContactForce<T> out{t.fn * k.n, {}};
     if constexpr (Tangential::active) {
-      out.tangential = tangential.evaluate(k, scale, fn, shear, dt, tally);
+      out.tangential = tangential.capped(k, t.scale, t.tangential, shear, before, dt, tally);
       out.force += out.tangential;
     }
     (void)shear;
+    (void)before;
     (void)dt;
     (void)tally;
     return out;

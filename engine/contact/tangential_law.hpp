@@ -27,6 +27,17 @@
 
 namespace dem::contact {
 
+// What the trial step (3) of a tangential law leaves for its cap (4): the trial force, its square, the
+// Coulomb bound mu |F_n|, and the damping term (zero unless damped).
+template <class T>
+struct TangentialTrial {
+  Vec3T<T> ft, damping;
+  T ft2, cap;
+};
+
+// Each tangential law comes in steps, so that a batch kernel can run one step over several batches
+// before the next (more independent work in flight): rotate_history (CoulombSpring only), trial and
+// capped. evaluate() runs them in order; the same operations either way, so the same bits.
 template <bool Damped>
 struct CoulombSpring {
   static constexpr const char* name = Damped ? "coulomb-damped" : "coulomb";
@@ -42,24 +53,47 @@ struct CoulombSpring {
   template <class T, class Tally = NoEnergyTally>
   [[gnu::always_inline]] Vec3T<T> evaluate(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& shear,
                                            double dt, Tally* tally = nullptr) const {
-    // 1. keep Delta s_t in the tangent plane, preserving its length (a zero history stays zero)
+    const T s2 = rotate_history(k.n, shear);
+    return capped(k, scale, trial(k, scale, fn, shear, s2, dt, tally), shear, s2, dt, tally);
+  }
+
+  // 1. Keeps Delta s_t in the tangent plane of normal n, preserving its length (a zero history stays
+  // zero). Returns |Delta s_t|^2 before, which the energy tally needs.
+  template <class T>
+  [[gnu::always_inline]] T rotate_history(const Vec3T<T>& n, Vec3T<T>& shear) const {
     const T s2 = norm2(shear);
-    shear -= dot(shear, k.n) * k.n;
+    shear -= dot(shear, n) * n;
     const T p2 = norm2(shear);
     shear *= select(p2 > 0.0, sqrt_of(s2 / p2), constant<T>(1.0));
+    return s2;
+  }
+
+  // 2. accumulates the tangential displacement; 3. the trial force.
+  template <class T, class Tally = NoEnergyTally>
+  [[gnu::always_inline]] TangentialTrial<T> trial(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& shear,
+                                                  const T& s2, double dt, Tally* tally = nullptr) const {
     if constexpr (Tally::active) tally->spring_before += 0.5 * k_t * scale * s2;
-    // 2. accumulate the tangential displacement
+    (void)s2;
+    (void)tally;
     shear += k.v_t * constant<T>(dt);
-    // 3. trial force
-    Vec3T<T> damping{};
-    if constexpr (Damped) damping = (gamma_t * k.m_eff) * k.v_t;
-    Vec3T<T> ft = -scale * (k_t * shear + damping);
-    // 4. Coulomb cap: the grains slip; Delta s_t becomes the elastic displacement of the capped force
-    const T ft2 = norm2(ft);
-    const T cap = mu * abs_of(fn);
+    TangentialTrial<T> t{};
+    if constexpr (Damped) t.damping = (gamma_t * k.m_eff) * k.v_t;
+    t.ft = -scale * (k_t * shear + t.damping);
+    t.ft2 = norm2(t.ft);
+    t.cap = mu * abs_of(fn);
+    return t;
+  }
+
+  // 4. Coulomb cap: the grains slip; Delta s_t becomes the elastic displacement of the capped force.
+  template <class T, class Tally = NoEnergyTally>
+  [[gnu::always_inline]] Vec3T<T> capped(const PairKinematics<T>& k, const T& scale, const TangentialTrial<T>& t,
+                                         Vec3T<T>& shear, const T& s2, double dt, Tally* tally = nullptr) const {
+    const T& ft2 = t.ft2;
+    const T& cap = t.cap;
     const auto slips = ft2 > cap * cap;
+    Vec3T<T> ft = t.ft;
     ft *= select(slips, cap / sqrt_of(ft2), constant<T>(1.0));
-    const Vec3T<T> slipped = (-1.0 / k_t) * ((1.0 / scale) * ft + damping);
+    const Vec3T<T> slipped = (-1.0 / k_t) * ((1.0 / scale) * ft + t.damping);
     shear = {select(slips, slipped.x, shear.x), select(slips, slipped.y, shear.y), select(slips, slipped.z, shear.z)};
     if constexpr (Tally::active) {
       const T after2 = norm2(shear);
@@ -69,6 +103,8 @@ struct CoulombSpring {
       if (slips) tally->slip_loss += 0.5 * k_t * scale * (s2 - after2) - dot(ft, k.v_t) * dt;
       if constexpr (Damped) tally->damping_power += scale * gamma_t * k.m_eff * norm2(k.v_t) * (slips ? cap / sqrt_of(ft2) : 1.0);
     }
+    (void)s2;
+    (void)dt;
     (void)tally;
     return ft;
   }
@@ -83,13 +119,30 @@ struct ViscousFriction {
   double mu;
 
   template <class T, class Tally = NoEnergyTally>
-  [[gnu::always_inline]] Vec3T<T> evaluate(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& /*shear*/,
-                                           double /*dt*/, Tally* tally = nullptr) const {
-    Vec3T<T> ft = (-scale * (gamma_t * k.m_eff)) * k.v_t;
-    const T ft2 = norm2(ft);
-    const T cap = mu * abs_of(fn);
-    ft *= select(ft2 > cap * cap, cap / sqrt_of(ft2), constant<T>(1.0));
+  [[gnu::always_inline]] Vec3T<T> evaluate(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& shear,
+                                           double dt, Tally* tally = nullptr) const {
+    return capped(k, scale, trial(k, scale, fn, shear, T{}, dt, tally), shear, T{}, dt, tally);
+  }
+
+  // The trial force: the dashpot alone.
+  template <class T, class Tally = NoEnergyTally>
+  [[gnu::always_inline]] TangentialTrial<T> trial(const PairKinematics<T>& k, const T& scale, const T& fn, Vec3T<T>& /*shear*/,
+                                                  const T& /*s2*/, double /*dt*/, Tally* /*tally*/ = nullptr) const {
+    TangentialTrial<T> t{};
+    t.ft = (-scale * (gamma_t * k.m_eff)) * k.v_t;
+    t.ft2 = norm2(t.ft);
+    t.cap = mu * abs_of(fn);
+    return t;
+  }
+
+  // The Coulomb cap.
+  template <class T, class Tally = NoEnergyTally>
+  [[gnu::always_inline]] Vec3T<T> capped(const PairKinematics<T>& k, const T& /*scale*/, const TangentialTrial<T>& t,
+                                         Vec3T<T>& /*shear*/, const T& /*s2*/, double /*dt*/, Tally* tally = nullptr) const {
+    Vec3T<T> ft = t.ft;
+    ft *= select(t.ft2 > t.cap * t.cap, t.cap / sqrt_of(t.ft2), constant<T>(1.0));
     if constexpr (Tally::active) tally->damping_power -= dot(ft, k.v_t);
+    (void)k;
     (void)tally;
     return ft;
   }

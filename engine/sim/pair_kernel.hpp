@@ -316,19 +316,37 @@ struct PairResult {
   T overlap_ratio;
 };
 
-// The kinematics of a contact and its law (s.shear is updated in place). The same IEEE operations for
-// T = double and in every lane of T = Lanes.
-// With `uniform` (lanes only), s.ra and s.rb are not read, and what they give is taken from it.
-template <class T, class Law, class Tally>
-[[gnu::always_inline]] inline PairResult<T> evaluate_pair(const Law& law, PairState<T>& s, double dt, Tally* tally,
-                                                          const UniformGrains* uniform = nullptr) {
-  constexpr bool kTangential = Law::tangential_type::active;
-  const Vec3T<T>& dx = s.dx;
-  const T r = sqrt_of(norm2(dx));
-  const T reach = uniform ? constant<T>(uniform->diameter) : s.ra + s.rb;  // the mean diameter (d_a + d_b) / 2
+// A contact's evaluation in steps, each the same IEEE operations for T = double and in every lane of
+// T = Lanes: pair_distance, pair_geometry, then the law's prepare, trial and finish
+// (contact/contact_law.hpp), then pair_result's torques. evaluate_pair runs them in order for one
+// batch; the lanes kernel runs each step over a chunk's batches before the next (see below).
+
+// 1. The distance of the centres and its inverse.
+template <class T>
+struct PairDistance {
+  T r, inv_r;
+};
+template <class T>
+[[gnu::always_inline]] inline PairDistance<T> pair_distance(const PairState<T>& s) {
+  const T r = sqrt_of(norm2(s.dx));
+  return {r, 1.0 / r};
+}
+
+// 2. The geometry and relative motion the law reads, and the lever arms. With `uniform` (lanes only),
+// s.ra and s.rb are not read, and what they give is taken from it.
+template <class T>
+struct PairGeometry {
   contact::PairKinematics<T> kin;
-  const T inv_r = 1.0 / r;
-  kin.n = dx * inv_r;
+  T arm_a{}, arm_b{};
+};
+template <class T, bool Tangential>
+[[gnu::always_inline]] inline PairGeometry<T> pair_geometry(const PairState<T>& s, const PairDistance<T>& d,
+                                                            const UniformGrains* uniform) {
+  const T& r = d.r;
+  const T reach = uniform ? constant<T>(uniform->diameter) : s.ra + s.rb;  // the mean diameter (d_a + d_b) / 2
+  PairGeometry<T> g;
+  contact::PairKinematics<T>& kin = g.kin;
+  kin.n = s.dx * d.inv_r;
   kin.overlap = reach - r;
   // Pass 1 found the pair touching in double, where r < reach then holds here too. In floats a grazing
   // pair's r may round past the reach: it touches by less than floats resolve, so its overlap is zero,
@@ -351,39 +369,60 @@ template <class T, class Law, class Tally>
   // Lever arms to the contact point, taken on the plane where the two spheres intersect:
   // a_a = (r^2 + R_a^2 - R_b^2) / 2r, a_a + a_b = r, so the pair exerts no net torque and total
   // angular momentum is conserved exactly.
-  T arm_a{}, arm_b{};
-  if constexpr (kTangential) {
+  if constexpr (Tangential) {
     if (uniform) {
-      arm_a = 0.5 * r;
-      arm_b = arm_a;
+      g.arm_a = 0.5 * r;
+      g.arm_b = g.arm_a;
     } else {
-      arm_a = 0.5 * (r + (s.ra * s.ra - s.rb * s.rb) * inv_r);
-      arm_b = r - arm_a;
+      g.arm_a = 0.5 * (r + (s.ra * s.ra - s.rb * s.rb) * d.inv_r);
+      g.arm_b = r - g.arm_a;
     }
-    const Vec3T<T> spin = arm_a * s.wa + arm_b * s.wb;
+    const Vec3T<T> spin = g.arm_a * s.wa + g.arm_b * s.wb;
     kin.v_t = v_rel - kin.v_n * kin.n - cross(spin, kin.n);
   }
-  const contact::ContactForce<T> cf = law.evaluate(kin, s.shear, dt, tally);
+  return g;
+}
+
+// 6. The law's finish (s.shear is updated in place) and the torques.
+template <class T, class Law, class Tally>
+[[gnu::always_inline]] inline PairResult<T> pair_result(const Law& law, const PairGeometry<T>& g, PairState<T>& s, const T& before,
+                                                        const typename Law::template TrialOf<T>& trial, double dt, Tally* tally,
+                                                        bool uniform) {
+  constexpr bool kTangential = Law::tangential_type::active;
+  const contact::ContactForce<T> cf = law.finish(g.kin, s.shear, before, trial, dt, tally);
   PairResult<T> out;
   out.force = cf.force;
-  out.overlap_ratio = kin.overlap_ratio;
+  out.overlap_ratio = g.kin.overlap_ratio;
   // Torque of F_t applied at the contact point: -a_a n x F_t on a, -a_b n x F_t on b.
   if constexpr (kTangential) {
-    const Vec3T<T> nxf = cross(kin.n, cf.tangential);
-    out.torque_a = arm_a * nxf;
-    out.torque_b = uniform ? out.torque_a : arm_b * nxf;
+    const Vec3T<T> nxf = cross(g.kin.n, cf.tangential);
+    out.torque_a = g.arm_a * nxf;
+    out.torque_b = uniform ? out.torque_a : g.arm_b * nxf;
   }
   return out;
+}
+
+// All steps for one batch (s.shear is updated in place).
+template <class T, class Law, class Tally>
+[[gnu::always_inline]] inline PairResult<T> evaluate_pair(const Law& law, PairState<T>& s, double dt, Tally* tally,
+                                                          const UniformGrains* uniform = nullptr) {
+  const PairGeometry<T> g = pair_geometry<T, Law::tangential_type::active>(s, pair_distance(s), uniform);
+  const T before = law.prepare(g.kin, s.shear);
+  const auto trial = law.trial(g.kin, s.shear, before, dt, tally);
+  return pair_result<T>(law, g, s, before, trial, dt, tally, uniform != nullptr);
 }
 
 // Pass 2 for the contacts pass 1 found. Torques only with a tangential law, histories only with one.
 // With a ContactEnergy tally (T = double only) the contacts' energy flows are added to it.
 //
-// In lanes, contacts go in chunks of kChunk batches, each chunk in three loops: gather every batch's
+// In lanes, contacts go in chunks of kChunk batches, each chunk in three parts: gather every batch's
 // state, evaluate every batch, scatter every batch. The evaluations of a chunk depend on nothing but
-// their own gathered state, so the processor overlaps one batch's chain of divisions and square roots
-// with the next ones' instead of waiting for each before its scatter; a chunk's state (kChunk W
-// contacts) stays in L1. Forces are still summed contact by contact in list order.
+// their own gathered state, and they go one step at a time (the steps above): each step over every
+// batch of the chunk before the next step. A batch's evaluation is one long chain of square roots and
+// divisions (some 150 cycles), longer than what the processor can look ahead over; a step's chain is
+// a fifth of it, so the processor overlaps the step's batches. (Measured: evaluating batch by batch
+// is 8-10% slower with avx2, 6-7% with avx512; bench/README.md.) A chunk's state (kChunk W contacts)
+// stays in L1. Forces are still summed contact by contact in list order.
 
 template <class T, bool Uniform, class Law, class Tally>
 void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
@@ -408,6 +447,10 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
   std::uint32_t ka[kChunk][W], ia[kChunk][W], ib[kChunk][W];
   PairState<T> state[kChunk];
   PairResult<T> result[kChunk];
+  PairDistance<T> distance[kChunk];
+  PairGeometry<T> geometry[kChunk];
+  T before[kChunk];
+  typename Law::template TrialOf<T> trial[kChunk];
   constexpr std::size_t kPerChunk = static_cast<std::size_t>(W) * kChunk;
   for (std::size_t chunk0 = 0; chunk0 < n_contacts; chunk0 += kPerChunk) {
     const std::size_t in_chunk = std::min(kPerChunk, n_contacts - chunk0);
@@ -547,7 +590,16 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
       s.dx = xa - xb;
       s.v_rel = va - vb;
     }
-    for (int b = 0; b < batches; ++b) result[b] = evaluate_pair<T>(law, state[b], dt, tally, Uniform ? uniform : nullptr);
+    if constexpr (std::is_same_v<T, double>) {
+      result[0] = evaluate_pair<T>(law, state[0], dt, tally, Uniform ? uniform : nullptr);
+    } else {  // each step over the chunk's batches before the next (see above)
+      const UniformGrains* u = Uniform ? uniform : nullptr;
+      for (int b = 0; b < batches; ++b) distance[b] = pair_distance(state[b]);
+      for (int b = 0; b < batches; ++b) geometry[b] = pair_geometry<T, kTangential>(state[b], distance[b], u);
+      for (int b = 0; b < batches; ++b) before[b] = law.prepare(geometry[b].kin, state[b].shear);
+      for (int b = 0; b < batches; ++b) trial[b] = law.trial(geometry[b].kin, state[b].shear, before[b], dt, tally);
+      for (int b = 0; b < batches; ++b) result[b] = pair_result<T>(law, geometry[b], state[b], before[b], trial[b], dt, tally, Uniform);
+    }
     // The largest overlap is noted contact by contact only in a chunk where some lane may exceed it
     // (rare once a step's first contacts are noted): a contact within the largest at the chunk's
     // start stays within it at its turn, so these notes give what noting every contact gives.
