@@ -1,9 +1,9 @@
 // Grain-wall contact forces of one ContactLaw composition, for the candidates of one wall: which of
 // them touch (the wall's own test, one by one, giving the normal and the overlap), then the law for
-// the touching ones — T = Lanes: kLanes contacts per batch, gathered, evaluated once, scattered;
-// T = double: one at a time (the reference, and with an energy tally). The same IEEE operations per
-// contact either way (evaluate_wall), and each grain meets a wall once, so the order of the scatters
-// changes no sum: both give the same bits; tests check it.
+// the touching ones — T = Lanes: kLanes contacts per batch, in chunks of batches gathered, evaluated
+// step by step and scattered; T = double: one at a time (the reference, and with an energy tally).
+// The same IEEE operations per contact either way (evaluate_wall), and each grain meets a wall once,
+// so the order of the scatters changes no sum: both give the same bits; tests check it.
 #pragma once
 
 #include <algorithm>
@@ -43,13 +43,19 @@ struct WallResult {
 };
 
 // A wall is a grain of infinite radius and mass: d = d_i and m_eff = m_i; the contact point lies on the
-// wall surface, at R_i - delta from the centre. s.shear is updated in place.
-// With `uniform` (lanes only), s.radius and s.mass are not read: they are the uniform grains' (and
-// overlap / d = overlap when d = 1, exactly).
-template <class T, class Law, class Tally>
-[[gnu::always_inline]] inline WallResult<T> evaluate_wall(const Law& law, WallState<T>& s, double dt, Tally* tally,
-                                                          const UniformGrains* uniform = nullptr) {
+// wall surface, at R_i - delta from the centre. With `uniform` (lanes only), s.radius and s.mass are
+// not read: they are the uniform grains' (and overlap / d = overlap when d = 1, exactly).
+// In steps as a grain pair's (sim/pair_kernel.hpp): wall_geometry, the law's prepare, trial and finish,
+// then wall_result's torque; evaluate_wall runs them in order for one batch.
+template <class T>
+struct WallGeometry {
   contact::PairKinematics<T> kin;
+  T arm;
+};
+template <class T, bool Tangential>
+[[gnu::always_inline]] inline WallGeometry<T> wall_geometry(const WallState<T>& s, const UniformGrains* uniform) {
+  WallGeometry<T> g;
+  contact::PairKinematics<T>& kin = g.kin;
   kin.n = s.n;
   kin.overlap = s.overlap;
   if (uniform) {
@@ -60,14 +66,30 @@ template <class T, class Law, class Tally>
     kin.m_eff = s.mass;
   }
   kin.v_n = dot(s.v, kin.n);
-  const T arm = (uniform ? constant<T>(uniform->radius) : s.radius) - s.overlap;
-  if constexpr (Law::tangential_type::active) kin.v_t = s.v - kin.v_n * kin.n - arm * cross(s.w, kin.n);
-  const contact::ContactForce<T> cf = law.evaluate(kin, s.shear, dt, tally);
+  g.arm = (uniform ? constant<T>(uniform->radius) : s.radius) - s.overlap;
+  if constexpr (Tangential) kin.v_t = s.v - kin.v_n * kin.n - g.arm * cross(s.w, kin.n);
+  return g;
+}
+
+// The law's finish (s.shear is updated in place) and the torque.
+template <class T, class Law, class Tally>
+[[gnu::always_inline]] inline WallResult<T> wall_result(const Law& law, const WallGeometry<T>& g, WallState<T>& s, const T& before,
+                                                        const typename Law::template TrialOf<T>& trial, double dt, Tally* tally) {
+  const contact::ContactForce<T> cf = law.finish(g.kin, s.shear, before, trial, dt, tally);
   WallResult<T> out;
   out.force = cf.force;
-  out.overlap_ratio = kin.overlap_ratio;
-  if constexpr (Law::tangential_type::active) out.torque = arm * cross(kin.n, cf.tangential);
+  out.overlap_ratio = g.kin.overlap_ratio;
+  if constexpr (Law::tangential_type::active) out.torque = g.arm * cross(g.kin.n, cf.tangential);
   return out;
+}
+
+template <class T, class Law, class Tally>
+[[gnu::always_inline]] inline WallResult<T> evaluate_wall(const Law& law, WallState<T>& s, double dt, Tally* tally,
+                                                          const UniformGrains* uniform = nullptr) {
+  const WallGeometry<T> g = wall_geometry<T, Law::tangential_type::active>(s, uniform);
+  const T before = law.prepare(g.kin, s.shear);
+  const auto trial = law.trial(g.kin, s.shear, before, dt, tally);
+  return wall_result<T>(law, g, s, before, trial, dt, tally);
 }
 
 // One wall's contacts among `candidates` (mobile grains that may touch it); a candidate that does not
@@ -87,57 +109,83 @@ void wall_forces_of(const Law& law, ParticleStore& p, const Wall& wall, int slot
     if (wall.touches(p.x[i], p.radius[i], c.n, c.overlap)) ++n_touching;
     else if constexpr (Law::has_history) history[i] = Vec3{};
   }
-  for (std::size_t c0 = 0; c0 < n_touching; c0 += W) {
-    const int live = static_cast<int>(std::min<std::size_t>(W, n_touching - c0));
-    std::uint32_t grain[W];
-    WallState<T> s;
-    for (int j = 0; j < W; ++j) grain[j] = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))].i;
-    // A full batch in Lanes loads each record with one vector load and a transpose (core/lane_transpose.hpp):
-    // a touch's normal and overlap are four consecutive doubles, and a grain's v, w and history are
-    // each a Vec3 and the next one's first double (quad_at), so not with the store's last grain.
-    bool in_vectors = false;
-    if constexpr (std::is_same_v<T, Lanes>) {
-      in_vectors = live == W && std::size_t{largest(grain, W)} + 1 < p.size();
-      if (in_vectors) {
-        Lanes q[4];
-        transpose_records([&](int j) { return load_quad(&touching[c0 + static_cast<std::size_t>(j)].n); }, q);
-        s.n = {q[0], q[1], q[2]};
-        s.overlap = q[3];
-        transpose_records([&](int j) { return quad_at(p.v.data(), grain[j]); }, q);
-        s.v = {q[0], q[1], q[2]};
-        if constexpr (Law::tangential_type::active) {
-          transpose_records([&](int j) { return quad_at(p.w.data(), grain[j]); }, q);
-          s.w = {q[0], q[1], q[2]};
+  // In lanes, kChunk batches at a time: gather them, evaluate them step by step, scatter them (as pass 2
+  // does, sim/pair_kernel.hpp).
+  constexpr int kChunk = std::is_same_v<T, double> ? 1 : 8;
+  constexpr std::size_t kPerChunk = static_cast<std::size_t>(W) * kChunk;
+  std::uint32_t grain[kChunk][W];
+  WallState<T> state[kChunk];
+  WallGeometry<T> geometry[kChunk];
+  T before[kChunk];
+  typename Law::template TrialOf<T> trial[kChunk];
+  WallResult<T> result[kChunk];
+  for (std::size_t chunk0 = 0; chunk0 < n_touching; chunk0 += kPerChunk) {
+    const int batches = static_cast<int>((std::min(kPerChunk, n_touching - chunk0) + W - 1) / W);
+    for (int b = 0; b < batches; ++b) {
+      const std::size_t c0 = chunk0 + static_cast<std::size_t>(b) * W;
+      const int live = static_cast<int>(std::min<std::size_t>(W, n_touching - c0));
+      WallState<T>& s = state[b];
+      for (int j = 0; j < W; ++j) grain[b][j] = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))].i;
+      // A full batch in Lanes loads each record with one vector load and a transpose (core/lane_transpose.hpp):
+      // a touch's normal and overlap are four consecutive doubles, and a grain's v, w and history are
+      // each a Vec3 and the next one's first double (quad_at), so not with the store's last grain.
+      bool in_vectors = false;
+      if constexpr (std::is_same_v<T, Lanes>) {
+        in_vectors = live == W && std::size_t{largest(grain[b], W)} + 1 < p.size();
+        if (in_vectors) {
+          Lanes q[4];
+          transpose_records([&](int j) { return load_quad(&touching[c0 + static_cast<std::size_t>(j)].n); }, q);
+          s.n = {q[0], q[1], q[2]};
+          s.overlap = q[3];
+          transpose_records([&](int j) { return quad_at(p.v.data(), grain[b][j]); }, q);
+          s.v = {q[0], q[1], q[2]};
+          if constexpr (Law::tangential_type::active) {
+            transpose_records([&](int j) { return quad_at(p.w.data(), grain[b][j]); }, q);
+            s.w = {q[0], q[1], q[2]};
+          }
+          if constexpr (Law::has_history) {
+            transpose_records([&](int j) { return quad_at(history, grain[b][j]); }, q);
+            s.shear = {q[0], q[1], q[2]};
+          }
+          if constexpr (!Uniform)
+            for (int j = 0; j < W; ++j) s.radius[j] = p.radius[grain[b][j]], s.mass[j] = p.mass[grain[b][j]];
         }
-        if constexpr (Law::has_history) {
-          transpose_records([&](int j) { return quad_at(history, grain[j]); }, q);
-          s.shear = {q[0], q[1], q[2]};
+      }
+      if (!in_vectors) {
+        for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
+          const WallTouch& c = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))];
+          lanes::set(s.n, j, c.n);
+          lanes::set(s.overlap, j, c.overlap);
+          if constexpr (!Uniform) {
+            lanes::set(s.radius, j, p.radius[c.i]);
+            lanes::set(s.mass, j, p.mass[c.i]);
+          }
+          lanes::set(s.v, j, p.v[c.i]);
+          if constexpr (Law::tangential_type::active) lanes::set(s.w, j, p.w[c.i]);
+          if constexpr (Law::has_history) lanes::set(s.shear, j, history[c.i]);
         }
-        if constexpr (!Uniform)
-          for (int j = 0; j < W; ++j) s.radius[j] = p.radius[grain[j]], s.mass[j] = p.mass[grain[j]];
       }
     }
-    if (!in_vectors) {
-      for (int j = 0; j < W; ++j) {  // spare lanes of the last batch repeat its last contact
-        const WallTouch& c = touching[c0 + static_cast<std::size_t>(std::min(j, live - 1))];
-        lanes::set(s.n, j, c.n);
-        lanes::set(s.overlap, j, c.overlap);
-        if constexpr (!Uniform) {
-          lanes::set(s.radius, j, p.radius[c.i]);
-          lanes::set(s.mass, j, p.mass[c.i]);
-        }
-        lanes::set(s.v, j, p.v[c.i]);
-        if constexpr (Law::tangential_type::active) lanes::set(s.w, j, p.w[c.i]);
-        if constexpr (Law::has_history) lanes::set(s.shear, j, history[c.i]);
-      }
+    const UniformGrains* u = Uniform ? uniform : nullptr;
+    if constexpr (std::is_same_v<T, double>) {
+      result[0] = evaluate_wall<T>(law, state[0], dt, tally, u);
+    } else {
+      for (int b = 0; b < batches; ++b) geometry[b] = wall_geometry<T, Law::tangential_type::active>(state[b], u);
+      for (int b = 0; b < batches; ++b) before[b] = law.prepare(geometry[b].kin, state[b].shear);
+      for (int b = 0; b < batches; ++b) trial[b] = law.trial(geometry[b].kin, state[b].shear, before[b], dt, tally);
+      for (int b = 0; b < batches; ++b) result[b] = wall_result<T>(law, geometry[b], state[b], before[b], trial[b], dt, tally);
     }
-    const WallResult<T> out = evaluate_wall<T>(law, s, dt, tally, Uniform ? uniform : nullptr);
-    for (int j = 0; j < live; ++j) {
-      const std::uint32_t i = grain[j];
-      p.f[i] += lanes::get(out.force, j);
-      if constexpr (Law::tangential_type::active) p.t[i] -= lanes::get(out.torque, j);
-      if constexpr (Law::has_history) history[i] = lanes::get(s.shear, j);
-      stats.note(lanes::get(out.overlap_ratio, j), i, 0, slot);
+    for (int b = 0; b < batches; ++b) {
+      const std::size_t c0 = chunk0 + static_cast<std::size_t>(b) * W;
+      const int live = static_cast<int>(std::min<std::size_t>(W, n_touching - c0));
+      const WallResult<T>& out = result[b];
+      for (int j = 0; j < live; ++j) {
+        const std::uint32_t i = grain[b][j];
+        p.f[i] += lanes::get(out.force, j);
+        if constexpr (Law::tangential_type::active) p.t[i] -= lanes::get(out.torque, j);
+        if constexpr (Law::has_history) history[i] = lanes::get(state[b].shear, j);
+        stats.note(lanes::get(out.overlap_ratio, j), i, 0, slot);
+      }
     }
   }
 }
