@@ -417,12 +417,13 @@ template <class T, class Law, class Tally>
 //
 // In lanes, contacts go in chunks of kChunk batches, each chunk in three parts: gather every batch's
 // state, evaluate every batch, scatter every batch. The evaluations of a chunk depend on nothing but
-// their own gathered state, and they go one step at a time (the steps above): each step over every
-// batch of the chunk before the next step. A batch's evaluation is one long chain of square roots and
-// divisions (some 150 cycles), longer than what the processor can look ahead over; a step's chain is
-// a fifth of it, so the processor overlaps the step's batches. (Measured: evaluating batch by batch
-// is 8-10% slower with avx2, 6-7% with avx512; bench/README.md.) A chunk's state (kChunk W contacts)
-// stays in L1. Forces are still summed contact by contact in list order.
+// their own gathered state. In double lanes they go one step at a time (the steps above): each step
+// over every batch of the chunk before the next step. A batch's evaluation is one long chain of square
+// roots and divisions (some 150 cycles), longer than what the processor can look ahead over; a step's
+// chain is a fifth of it, so the processor overlaps the step's batches. (Measured against batch by
+// batch: avx2 11-12% faster, avx512 0-1%. Float lanes are faster batch by batch, by 12% with avx2 and
+// 5% with avx512, and stay so. bench/README.md.) A chunk's state (kChunk W contacts) stays in L1.
+// Forces are still summed contact by contact in list order.
 
 template <class T, bool Uniform, class Law, class Tally>
 void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const ContactScratch& contacts,
@@ -590,8 +591,8 @@ void contact_forces_of(const Law& law, ParticleStore& p, NeighborList& nl, const
       s.dx = xa - xb;
       s.v_rel = va - vb;
     }
-    if constexpr (std::is_same_v<T, double>) {
-      result[0] = evaluate_pair<T>(law, state[0], dt, tally, Uniform ? uniform : nullptr);
+    if constexpr (!std::is_same_v<T, Lanes>) {  // one contact, or float lanes: batch by batch (see above)
+      for (int b = 0; b < batches; ++b) result[b] = evaluate_pair<T>(law, state[b], dt, tally, Uniform ? uniform : nullptr);
     } else {  // each step over the chunk's batches before the next (see above)
       const UniformGrains* u = Uniform ? uniform : nullptr;
       for (int b = 0; b < batches; ++b) distance[b] = pair_distance(state[b]);
