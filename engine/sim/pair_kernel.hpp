@@ -316,10 +316,10 @@ struct PairResult {
   T overlap_ratio;
 };
 
-// A contact's evaluation in steps, each the same IEEE operations for T = double and in every lane of
-// T = Lanes: pair_distance, pair_geometry, then the law's prepare, trial and finish
-// (contact/contact_law.hpp), then pair_result's torques. evaluate_pair runs them in order for one
-// batch; the lanes kernel runs each step over a chunk's batches before the next (see below).
+// A contact's evaluation in five steps, each the same IEEE operations for T = double and in every lane
+// of T = Lanes: pair_distance, pair_geometry, the law's prepare and trial (contact/contact_law.hpp),
+// and pair_result (the law's finish and the torques). evaluate_pair runs them in order for one batch;
+// the double-lanes kernel runs each step over a chunk's batches before the next (see below).
 
 // 1. The distance of the centres and its inverse.
 template <class T>
@@ -383,7 +383,8 @@ template <class T, bool Tangential>
   return g;
 }
 
-// 6. The law's finish (s.shear is updated in place) and the torques.
+// 5. The law's finish (s.shear is updated in place) and the torques. (3 and 4 are the law's prepare and
+// trial.)
 template <class T, class Law, class Tally>
 [[gnu::always_inline]] inline PairResult<T> pair_result(const Law& law, const PairGeometry<T>& g, PairState<T>& s, const T& before,
                                                         const typename Law::template TrialOf<T>& trial, double dt, Tally* tally,
